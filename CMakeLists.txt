@@ -1,0 +1,76 @@
+cmake_minimum_required(VERSION 3.22)
+project(afcis VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+
+option(AFCIS_NATIVE "Compile for this machine's CPU (-march=native)" OFF)
+option(AFCIS_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(AFCIS_BUILD_BENCH "Build the Google Benchmark suite" ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(NLopt REQUIRED)
+find_package(Ceres REQUIRED)
+find_package(SUNDIALS REQUIRED COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(SQLite3 REQUIRED)
+find_package(Threads REQUIRED)
+
+# Warnings for our own code only (dependencies come in as SYSTEM includes).
+add_library(afcis_warnings INTERFACE)
+target_compile_options(afcis_warnings INTERFACE -Wall -Wextra)
+if(AFCIS_NATIVE)
+  target_compile_options(afcis_warnings INTERFACE -march=native)
+endif()
+
+# Simulation kernel: model, control, road, sim, signal.
+file(GLOB AFCIS_KERNEL_SOURCES CONFIGURE_DEPENDS
+  src/model/*.cc src/control/*.cc src/road/*.cc src/sim/*.cc src/signal/*.cc)
+add_library(afcis_kernel STATIC ${AFCIS_KERNEL_SOURCES})
+target_include_directories(afcis_kernel PUBLIC src)
+target_link_libraries(afcis_kernel PUBLIC afcis_warnings Eigen3::Eigen
+  SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
+  SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared)
+
+# Metrics and composite objectives.
+file(GLOB AFCIS_OBJECTIVES_SOURCES CONFIGURE_DEPENDS objectives/*.cc)
+add_library(afcis_objectives STATIC ${AFCIS_OBJECTIVES_SOURCES})
+target_include_directories(afcis_objectives PUBLIC .)
+target_link_libraries(afcis_objectives PUBLIC afcis_kernel)
+
+# Study files, results, reports: everything the CLI does, as a library the tests link.
+file(GLOB AFCIS_APP_SOURCES CONFIGURE_DEPENDS src/app/*.cc)
+list(FILTER AFCIS_APP_SOURCES EXCLUDE REGEX ".*/main\\.cc$")
+add_library(afcis_app STATIC ${AFCIS_APP_SOURCES})
+target_include_directories(afcis_app PUBLIC src)
+target_compile_definitions(afcis_app PUBLIC AFCIS_VERSION="${PROJECT_VERSION}")
+target_link_libraries(afcis_app PUBLIC afcis_objectives tomlplusplus::tomlplusplus
+  nlohmann_json::nlohmann_json SQLite::SQLite3 Threads::Threads)
+
+add_executable(afcis src/app/main.cc)
+target_link_libraries(afcis PRIVATE afcis_app CLI11::CLI11)
+
+if(AFCIS_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  file(GLOB AFCIS_TEST_SOURCES CONFIGURE_DEPENDS tests/*_test.cc)
+  add_executable(afcis_tests ${AFCIS_TEST_SOURCES})
+  target_link_libraries(afcis_tests PRIVATE afcis_app Ceres::ceres GTest::gtest_main)
+  target_compile_definitions(afcis_tests PRIVATE
+    AFCIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" AFCIS_BINARY="$<TARGET_FILE:afcis>")
+  add_dependencies(afcis_tests afcis)
+  include(GoogleTest)
+  gtest_discover_tests(afcis_tests DISCOVERY_TIMEOUT 60)
+endif()
+
+if(AFCIS_BUILD_BENCH AND EXISTS ${PROJECT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,40 @@
+// Road profiles of MODEL.md section 4 behind one closed set of types. The
+// simulator dispatches once per run with std::visit, so evaluating zr(t) and
+// dzr/dt inside the loop is a direct (inlinable) call, never a virtual one.
+#pragma once
+
+#include <optional>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+#include "road/bump_road.h"
+#include "road/csv_road.h"
+#include "road/iso8608_road.h"
+#include "road/sine_road.h"
+#include "road/step_road.h"
+
+namespace afcis {
+
+enum class RoadType { kBump, kStep, kSine, kIso8608, kCsv };
+
+std::optional<RoadType> RoadTypeFromName(std::string_view name);
+const char* RoadTypeName(RoadType type);
+
+struct RoadParams {
+  RoadType type = RoadType::kBump;
+  BumpParams bump;
+  StepParams step;
+  SineParams sine;
+  Iso8608Params iso8608;
+  CsvRoadParams csv;
+  // Samples of a csv road, loaded by the study reader from csv.path.
+  std::vector<double> csv_time;    // s, strictly increasing
+  std::vector<double> csv_height;  // m
+};
+
+using Road = std::variant<BumpRoad, StepRoad, SineRoad, Iso8608Road, CsvRoad>;
+
+Road MakeRoad(const RoadParams& params);
+
+}  // namespace afcis

@@ -1,0 +1,35 @@
+// Everything one simulation needs, as plain values (the resolved study file).
+#pragma once
+
+#include "control/controller_params.h"
+#include "control/input_shaper.h"
+#include "model/actuator_params.h"
+#include "model/presets.h"
+#include "model/vehicle_params.h"
+#include "road/road.h"
+
+namespace afcis {
+
+enum class Integrator { kRk4, kCvode };
+
+struct SimulationParams {
+  double duration = 5.0;  // s, > 0: samples k = 0..N, N = duration * rate
+  Integrator integrator = Integrator::kRk4;
+  int substeps = 2;       // RK4 steps per control period, 1..1000
+  double rtol = 1e-8;     // CVODE relative tolerance, (0, 1e-2]
+};
+
+struct SimulationConfig {
+  Preset preset = Preset::kZain2008;
+  VehicleParams vehicle;
+  ActuatorParams<double> actuator;
+  ControllerParams controller;
+  ShaperParams shaper;
+  RoadParams road;
+  SimulationParams simulation;
+
+  // N, the index of the last sample.
+  long SampleCount() const;
+};
+
+}  // namespace afcis
