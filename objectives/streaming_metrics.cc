@@ -1,0 +1,146 @@
+#include "objectives/streaming_metrics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+#include "objectives/trace_metrics.h"
+#include "signal/welch_psd.h"
+
+namespace afcis {
+
+namespace {
+
+[[noreturn]] void ThrowTooManyRows(long sample_count) {
+  throw std::length_error("StreamingMetrics: more rows added than the announced sample_count " +
+                          std::to_string(sample_count));
+}
+
+}  // namespace
+
+StreamingMetrics::StreamingMetrics(const MetricContext& ctx, long sample_count)
+    : ctx_(ctx), sample_count_(sample_count), wk_(ctx.rate) {
+  if (ctx.psd.column < 0 || ctx.psd.column >= kTraceColumns)
+    throw std::out_of_range("psd.column = " + std::to_string(ctx.psd.column) +
+                            ": must be in [0, " + std::to_string(kTraceColumns - 1) + "]");
+  if (sample_count < 0)
+    throw std::invalid_argument("sample_count = " + std::to_string(sample_count) +
+                                ": must be >= 0");
+  settling_.reserve(sample_count);
+
+  length_ = WelchSegmentLength(sample_count, ctx.psd.max_segment);
+  segments_ = WelchSegmentCount(sample_count, length_);
+  if (segments_ == 0) return;
+  step_ = WelchStep(length_);
+  window_ = HannWindow(length_);
+  for (double v : window_) window_power_ += v * v;
+  cos_.resize(length_);
+  sin_.resize(length_);
+  for (int n = 0; n < length_; ++n) {
+    cos_[n] = std::cos(2.0 * std::numbers::pi * n / length_);
+    sin_[n] = std::sin(2.0 * std::numbers::pi * n / length_);
+  }
+  const BinRange band =
+      BandBins(WelchFrequencies(length_, ctx.rate), ctx.psd.band_low, ctx.psd.band_high);
+  first_bin_ = band.first;
+  bins_ = band.last - band.first + 1;
+  for (int s = 0; s < kSlots; ++s) {
+    re_[s].assign(bins_, 0.0);
+    im_[s].assign(bins_, 0.0);
+  }
+  power_.assign(bins_, 0.0);
+}
+
+void StreamingMetrics::Add(const TraceRow<double>& row) {
+  if (added_ >= sample_count_) ThrowTooManyRows(sample_count_);
+  const double aw = wk_.Step(row.body_acc_mps2);
+  const double defl = std::abs(row.susp_defl_m);
+  sum_acc2_ += row.body_acc_mps2 * row.body_acc_mps2;
+  peak_acc_ = std::max(peak_acc_, std::abs(row.body_acc_mps2));
+  sum_aw2_ += aw * aw;
+  sum_aw4_ += aw * aw * aw * aw;
+  max_defl_ = std::max(max_defl_, defl);
+  sum_excess_ += std::max(0.0, defl - ctx_.deflection_limit);
+  if (defl > ctx_.deflection_limit) ++violations_;
+  sum_tyre2_ += row.tyre_defl_m * row.tyre_defl_m;
+  max_tyre_ = std::max(max_tyre_, std::abs(row.tyre_defl_m));
+  if (ctx_.unilateral && ctx_.tyre_stiffness * -row.tyre_defl_m <= -ctx_.static_load)
+    ++contact_lost_;
+  sum_i2_ += row.current_a * row.current_a;
+  peak_force_ = std::max(peak_force_, std::abs(row.force_n));
+
+  const double error = std::abs(row.body_disp_m - ctx_.final_reference);
+  max_error_ = std::max(max_error_, error);
+  if (error > kSettlingFraction * max_error_) {
+    while (!settling_.empty() && settling_.back().error <= error) settling_.pop_back();
+    settling_.push_back({row.time_s, error});  // within the reserved capacity
+  }
+
+  if (segments_ > 0) AddToSegments(added_, Columns(row)[ctx_.psd.column]);
+  ++added_;
+}
+
+void StreamingMetrics::AddToSegments(long row_index, double x) {
+  // Segments j with j step <= row_index < j step + L.
+  const long newest = std::min(segments_ - 1, row_index / step_);
+  const long oldest = row_index < length_ ? 0 : (row_index - length_) / step_ + 1;
+  for (long j = oldest; j <= newest; ++j) {
+    const long n = row_index - j * step_;
+    const double wx = window_[n] * x;
+    std::vector<double>& re = re_[j % kSlots];
+    std::vector<double>& im = im_[j % kSlots];
+    for (int b = 0; b < bins_; ++b) {
+      const long index = (static_cast<long>(first_bin_ + b) * n) % length_;
+      re[b] += wx * cos_[index];
+      im[b] -= wx * sin_[index];
+    }
+    if (n == length_ - 1) {
+      for (int b = 0; b < bins_; ++b) {
+        power_[b] += re[b] * re[b] + im[b] * im[b];
+        re[b] = 0.0;
+        im[b] = 0.0;
+      }
+      ++completed_;
+    }
+  }
+}
+
+Metrics StreamingMetrics::Finish() const {
+  Metrics m;
+  if (added_ == 0) return m;
+  const double n = static_cast<double>(added_);
+  m.rms_body_acc = std::sqrt(sum_acc2_ / n);
+  m.peak_body_acc = peak_acc_;
+  m.iso2631_wk_rms = std::sqrt(sum_aw2_ / n);
+  m.vdv = std::pow(sum_aw4_ * (1.0 / ctx_.rate), 0.25);
+  m.max_susp_defl = max_defl_;
+  m.defl_violation = sum_excess_ / n;
+  m.defl_violation_time = violations_ / n;
+  m.rms_tyre_defl = std::sqrt(sum_tyre2_ / n);
+  m.max_tyre_load_ratio = ctx_.tyre_stiffness * max_tyre_ / ctx_.static_load;
+  m.contact_loss_time = contact_lost_ / n;
+  m.rms_current = std::sqrt(sum_i2_ / n);
+  m.peak_force = peak_force_;
+
+  const double threshold = kSettlingFraction * max_error_;
+  for (auto it = settling_.rbegin(); it != settling_.rend(); ++it) {
+    if (it->error > threshold) {
+      m.settling_time = it->time;
+      break;
+    }
+  }
+
+  double peak = 0.0;
+  for (int b = 0; b < bins_ && completed_ > 0; ++b) {
+    const double density =
+        power_[b] * (WelchBinScale(first_bin_ + b, length_, ctx_.rate, window_power_) /
+                     static_cast<double>(completed_));
+    peak = std::max(peak, density);
+  }
+  m.mode_psd_db = peak > 0.0 ? 10.0 * std::log10(peak) : kPsdFloorDb;
+  return m;
+}
+
+}  // namespace afcis

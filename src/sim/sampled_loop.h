@@ -1,0 +1,68 @@
+// The sampled-data loop shared by every integrator (MODEL.md sections 2, 5, 6).
+// At t_k = k / rate, k = 0..N: read the measurements of x(t_k), compute i_k,
+// log row k, then integrate to t_{k+1} with i_k held. A state that turns
+// non-finite, or |pl| > 10 Ps, stops the run at that sample (diverged).
+#pragma once
+
+#include <cmath>
+
+#include "control/afc_controller.h"
+#include "model/quarter_car.h"
+#include "sim/shaped_reference.h"
+#include "sim/trace.h"
+
+namespace afcis {
+
+struct SimulationOutcome {
+  bool diverged = false;
+  double divergence_time = 0.0;  // s: the sample at which the run stopped
+  const char* reason = "";       // static text: "non-finite state", "|pl| > 10 Ps", solver flag
+  long rows = 0;                 // rows logged
+};
+
+template <typename T>
+const char* CheckState(const State<T>& x, double pressure_bound) {
+  using std::abs;
+  using std::isfinite;
+  for (const T& v : x)
+    if (!isfinite(v)) return "non-finite state";
+  if (abs(x[kPl]) > T(pressure_bound)) return "|pl| > 10 Ps";
+  return nullptr;
+}
+
+// Stepper: const char* Advance(State<T>&, const T& current, double t0, double t1,
+// double zr_t0), nullptr on success. Observer: callable with const TraceRow<T>&.
+template <typename T, typename RoadT, typename Stepper, typename Observer>
+SimulationOutcome RunSampledLoop(const QuarterCar<T>& plant, AfcController<T>& controller,
+                                 const RoadT& road, const ImpulseSequence& shaper,
+                                 ReferenceType reference, double rate, long last_sample,
+                                 Stepper& stepper, Observer&& observe) {
+  SimulationOutcome outcome;
+  const double pressure_bound = 10.0 * plant.actuator().supply_pressure;
+  State<T> x{};
+  for (long k = 0;; ++k) {
+    const double t = static_cast<double>(k) / rate;
+    const double zr = road.Height(t);
+    const ReferenceSample ref = EvaluateReference(road, shaper, reference, t);
+    const T acc = plant.BodyAcceleration(x);
+    const T force = plant.ActuatorForce(x);
+    const T current = controller.Command(T(ref.position), T(ref.velocity),
+                                         Measurement<T>{x[kZs], x[kVs], acc, force});
+    observe(TraceRow<T>{T(t), T(zr), x[kZs], x[kVs], x[kZu], x[kVu], x[kPl], x[kXv], acc,
+                        force, current, T(ref.position), x[kZs] - x[kZu], x[kZu] - T(zr)});
+    outcome.rows = k + 1;
+    if (k == last_sample) break;
+    const double t_next = static_cast<double>(k + 1) / rate;
+    const char* fault = stepper.Advance(x, current, t, t_next, zr);
+    if (!fault) fault = CheckState(x, pressure_bound);
+    if (fault) {
+      outcome.diverged = true;
+      outcome.divergence_time = t_next;
+      outcome.reason = fault;
+      break;
+    }
+  }
+  return outcome;
+}
+
+}  // namespace afcis

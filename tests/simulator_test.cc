@@ -1,0 +1,157 @@
+// The sampled-data simulator: trace contract, integrator agreement, derivatives
+// through the templated RK4, AFC decoupling, divergence handling.
+#include "sim/simulator.h"
+
+#include <ceres/jet.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace afcis {
+namespace {
+
+double RmsBodyAcc(const Trace<double>& trace) {
+  double s = 0;
+  for (const auto& row : trace) s += row.body_acc_mps2 * row.body_acc_mps2;
+  return std::sqrt(s / trace.size());
+}
+
+TEST(Simulator, TraceRowsFollowTheContract) {
+  SimulationConfig config;
+  config.shaper.primary.type = ShaperType::kZvdd;
+  const TraceResult run = SimulateTrace(config);
+  ASSERT_FALSE(run.outcome.diverged);
+  ASSERT_EQ(run.trace.size(), 5001u);  // k = 0..N, N = 5 s * 1000 Hz
+  const BumpRoad road(config.road.bump);
+  const ImpulseSequence shaper = DesignShaper(config.shaper);
+  for (std::size_t k = 0; k < run.trace.size(); k += 37) {
+    const auto& row = run.trace[k];
+    EXPECT_DOUBLE_EQ(row.time_s, k / 1000.0);
+    EXPECT_DOUBLE_EQ(row.road_m, road.Height(row.time_s));
+    EXPECT_DOUBLE_EQ(row.susp_defl_m, row.body_disp_m - row.wheel_disp_m);
+    EXPECT_DOUBLE_EQ(row.tyre_defl_m, row.wheel_disp_m - row.road_m);
+    EXPECT_DOUBLE_EQ(row.force_n, config.actuator.area * row.pressure_pa);
+    double r = 0;
+    for (const Impulse& imp : shaper)
+      if (row.time_s - imp.time >= 0) r += imp.amplitude * road.Height(row.time_s - imp.time);
+    EXPECT_NEAR(row.reference_m, r, 1e-15);
+    EXPECT_LE(std::abs(row.current_a), config.actuator.current_limit);
+  }
+}
+
+TEST(Simulator, CurrentIsTheCommandOfItsOwnSample) {
+  // i_k = clamp(kf (F_cmd - fa)) from the row's own measurements (pd_afc, ideal sensors).
+  SimulationConfig config;
+  const TraceResult run = SimulateTrace(config);
+  const auto& c = config.controller;
+  for (std::size_t k = 0; k < run.trace.size(); k += 101) {
+    const auto& row = run.trace[k];
+    const double dr = 0;  // compare only where the reference is flat
+    if (row.time_s > 0.5 && row.time_s < 0.75) continue;
+    const double f_pd = c.kp * (row.reference_m - row.body_disp_m) + c.kd * (dr - row.body_vel_mps);
+    const double f_cmd = f_pd + row.force_n - c.mass_estimate * row.body_acc_mps2;
+    const double i = std::clamp(c.force_gain * (f_cmd - row.force_n), -0.05, 0.05);
+    EXPECT_NEAR(row.current_a, i, 1e-15);
+  }
+}
+
+TEST(Simulator, Rk4AndCvodeAgreeOnTheDefaultStudy) {
+  SimulationConfig config;
+  const TraceResult rk4 = SimulateTrace(config);
+  config.simulation.integrator = Integrator::kCvode;
+  const TraceResult cvode = SimulateTrace(config);
+  ASSERT_EQ(rk4.trace.size(), cvode.trace.size());
+  double worst = 0, peak = 0;
+  for (std::size_t k = 0; k < rk4.trace.size(); ++k) {
+    worst = std::max(worst, std::abs(rk4.trace[k].body_disp_m - cvode.trace[k].body_disp_m));
+    worst = std::max(worst, std::abs(rk4.trace[k].wheel_disp_m - cvode.trace[k].wheel_disp_m));
+    peak = std::max(peak, std::abs(rk4.trace[k].body_disp_m));
+  }
+  EXPECT_LT(worst, 1e-6);
+  EXPECT_GT(peak, 0.01);  // the comparison is on a response, not on zeros
+}
+
+TEST(Simulator, Rk4ConvergesAtFourthOrder) {
+  SimulationConfig config;
+  config.simulation.duration = 1.0;
+  auto end_state = [&](int substeps) {
+    config.simulation.substeps = substeps;
+    return SimulateTrace(config).trace.back().body_disp_m;
+  };
+  const double e1 = std::abs(end_state(1) - end_state(16));
+  const double e2 = std::abs(end_state(2) - end_state(16));
+  // Halving the step divides the error by about 2^4 = 16.
+  EXPECT_GT(e1 / e2, 10.0);
+  EXPECT_LT(e1 / e2, 22.0);
+}
+
+TEST(Simulator, JetDerivativeOfAMetricMatchesCentralDifference) {
+  using Jet = ceres::Jet<double, 1>;
+  SimulationConfig config;
+  config.simulation.duration = 2.0;
+  const Road road = MakeRoad(config.road);
+  const ImpulseSequence shaper = DesignShaper(config.shaper);
+  // d rms_body_acc / d ln(alpha) by forward-mode autodiff.
+  ActuatorParams<Jet> actuator = config.actuator.Cast<Jet>();
+  actuator.alpha = Jet(config.actuator.alpha, 0) * 1.0;
+  actuator.alpha.v[0] = config.actuator.alpha;
+  Jet sum(0.0);
+  long n = 0;
+  const auto outcome = SimulateRk4<Jet>(config, actuator, road, shaper, [&](const TraceRow<Jet>& r) {
+    sum += r.body_acc_mps2 * r.body_acc_mps2;
+    ++n;
+  });
+  ASSERT_FALSE(outcome.diverged);
+  const Jet rms = sqrt(sum / double(n));
+
+  auto rms_at = [&](double scale) {
+    SimulationConfig c = config;
+    c.actuator.alpha *= scale;
+    return RmsBodyAcc(SimulateTrace(c).trace);
+  };
+  const double h = 1e-5;
+  const double fd = (rms_at(std::exp(h)) - rms_at(std::exp(-h))) / (2 * h);
+  EXPECT_NEAR(rms.a, rms_at(1.0), 1e-12);
+  EXPECT_NEAR(rms.v[0], fd, 1e-5 * std::abs(fd) + 1e-9);
+  EXPECT_GT(std::abs(fd), 1e-6);  // alpha matters to the metric
+}
+
+TEST(Simulator, AfcWithTrueMassLowersBodyAccelerationAgainstPd) {
+  SimulationConfig config;
+  config.controller.type = ControllerType::kPd;
+  const double pd = RmsBodyAcc(SimulateTrace(config).trace);
+  config.controller.type = ControllerType::kPdAfc;
+  config.controller.mass_estimate = config.vehicle.sprung_mass;
+  const double afc = RmsBodyAcc(SimulateTrace(config).trace);
+  EXPECT_LT(afc, 0.8 * pd);
+}
+
+TEST(Simulator, DivergenceStopsTheRunAndSaysWhy) {
+  SimulationConfig config;
+  config.controller.force_gain = 1.0;     // absurd loop gain: bang-bang at the current limit
+  config.controller.mass_estimate = 5000;  // and a destabilising AFC estimate
+  config.simulation.substeps = 1;
+  config.actuator.valve_time_constant = 1e-5;  // far too fast for the 1 ms step
+  const TraceResult run = SimulateTrace(config);
+  ASSERT_TRUE(run.outcome.diverged);
+  EXPECT_LT(run.outcome.rows, config.SampleCount() + 1);
+  EXPECT_EQ(static_cast<long>(run.trace.size()), run.outcome.rows);
+  EXPECT_DOUBLE_EQ(run.outcome.divergence_time, run.outcome.rows / 1000.0);
+  for (const auto& row : run.trace) ASSERT_TRUE(std::isfinite(row.body_disp_m));
+  EXPECT_NE(std::string(run.outcome.reason), "");
+}
+
+TEST(Simulator, UnilateralTyreLosesContactOnAHighBump) {
+  SimulationConfig config;
+  config.controller.type = ControllerType::kPassive;
+  config.vehicle.tyre_contact = TyreContact::kUnilateral;
+  config.road.bump.height = 0.2;
+  const TraceResult run = SimulateTrace(config);
+  int at_bound = 0;
+  for (const auto& row : run.trace)
+    if (-config.vehicle.tyre_stiffness * row.tyre_defl_m <= -config.vehicle.StaticLoad()) ++at_bound;
+  EXPECT_GT(at_bound, 0);
+}
+
+}  // namespace
+}  // namespace afcis
