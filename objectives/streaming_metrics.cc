@@ -23,8 +23,8 @@ namespace {
 StreamingMetrics::StreamingMetrics(const MetricContext& ctx, long sample_count)
     : ctx_(ctx), sample_count_(sample_count), wk_(ctx.rate) {
   if (ctx.psd.column < 0 || ctx.psd.column >= kTraceColumns)
-    throw std::out_of_range("psd.column = " + std::to_string(ctx.psd.column) +
-                            ": must be in [0, " + std::to_string(kTraceColumns - 1) + "]");
+    throw std::out_of_range("psd.column = " + std::to_string(ctx.psd.column) + ": must be in [0, " +
+                            std::to_string(kTraceColumns - 1) + "]");
   if (sample_count < 0)
     throw std::invalid_argument("sample_count = " + std::to_string(sample_count) +
                                 ": must be >= 0");

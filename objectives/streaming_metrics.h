@@ -31,8 +31,9 @@ namespace afcis {
 
 class StreamingMetrics {
  public:
-  // sample_count: the number of rows (N + 1) that will be added, >= 0. Throws
-  // std::out_of_range when ctx.psd.column is not a trace column.
+  // sample_count: the number of rows (N + 1) that will be added, >= 0
+  // (std::invalid_argument otherwise). Throws std::out_of_range when ctx.psd.column
+  // is not a trace column.
   StreamingMetrics(const MetricContext& ctx, long sample_count);
 
   // Throws std::length_error beyond sample_count rows.
@@ -68,7 +69,7 @@ class StreamingMetrics {
   double window_power_ = 0;
   std::vector<double> window_, cos_, sin_;
   std::array<std::vector<double>, kSlots> re_, im_;  // per open segment, per band bin
-  std::vector<double> power_;                          // sum over completed segments
+  std::vector<double> power_;                        // sum over completed segments
 };
 
 }  // namespace afcis

@@ -13,8 +13,8 @@ namespace afcis {
 
 Metrics ComputeMetrics(const Trace<double>& trace, const MetricContext& ctx) {
   if (ctx.psd.column < 0 || ctx.psd.column >= kTraceColumns)
-    throw std::out_of_range("psd.column = " + std::to_string(ctx.psd.column) +
-                            ": must be in [0, " + std::to_string(kTraceColumns - 1) + "]");
+    throw std::out_of_range("psd.column = " + std::to_string(ctx.psd.column) + ": must be in [0, " +
+                            std::to_string(kTraceColumns - 1) + "]");
   Metrics m;
   if (trace.empty()) return m;
   const double n = static_cast<double>(trace.size());
@@ -37,8 +37,7 @@ Metrics ComputeMetrics(const Trace<double>& trace, const MetricContext& ctx) {
     if (defl > ctx.deflection_limit) ++violations;
     sum_tyre2 += row.tyre_defl_m * row.tyre_defl_m;
     max_tyre = std::max(max_tyre, std::abs(row.tyre_defl_m));
-    if (ctx.unilateral && ctx.tyre_stiffness * -row.tyre_defl_m <= -ctx.static_load)
-      ++contact_lost;
+    if (ctx.unilateral && ctx.tyre_stiffness * -row.tyre_defl_m <= -ctx.static_load) ++contact_lost;
     max_error = std::max(max_error, std::abs(row.body_disp_m - ctx.final_reference));
     sum_i2 += row.current_a * row.current_a;
     m.peak_force = std::max(m.peak_force, std::abs(row.force_n));
@@ -63,9 +62,8 @@ Metrics ComputeMetrics(const Trace<double>& trace, const MetricContext& ctx) {
   m.max_tyre_load_ratio = ctx.tyre_stiffness * max_tyre / ctx.static_load;
   m.contact_loss_time = contact_lost / n;
   m.rms_current = std::sqrt(sum_i2 / n);
-  m.mode_psd_db =
-      BandPeakDb(ComputeWelchPsd(psd_input, ctx.rate, ctx.psd.max_segment), ctx.psd.band_low,
-                 ctx.psd.band_high);
+  m.mode_psd_db = BandPeakDb(ComputeWelchPsd(psd_input, ctx.rate, ctx.psd.max_segment),
+                             ctx.psd.band_low, ctx.psd.band_high);
   return m;
 }
 

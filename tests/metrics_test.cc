@@ -1,15 +1,16 @@
 // Metrics of MODEL.md section 7: the Wk weighting against the ISO 2631-1 table,
 // the Welch PSD against analytic spectra and Parseval, the trace metrics on traces
 // with known answers, and the streaming form against the trace form.
+#include "objectives/metrics.h"
+
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <numbers>
 #include <random>
 #include <stdexcept>
 #include <vector>
 
-#include <gtest/gtest.h>
-
-#include "objectives/metrics.h"
 #include "objectives/streaming_metrics.h"
 #include "objectives/trace_metrics.h"
 #include "signal/iso2631_wk.h"
@@ -168,8 +169,8 @@ TEST(TraceMetrics, HandBuiltTraceHasKnownValues) {
     row.body_acc_mps2 = -2.0;
     row.force_n = k % 2 ? 300.0 : -450.0;
     row.current_a = 0.01;
-    row.susp_defl_m = k % 4 == 0 ? -0.07 : 0.01;          // 1 row in 4 exceeds by 0.01 m
-    row.tyre_defl_m = k < 100 ? 0.02 : 0.0;               // 0.02 > 3423.69 / 190000 m: lifted
+    row.susp_defl_m = k % 4 == 0 ? -0.07 : 0.01;  // 1 row in 4 exceeds by 0.01 m
+    row.tyre_defl_m = k < 100 ? 0.02 : 0.0;       // 0.02 > 3423.69 / 190000 m: lifted
     row.body_disp_m = k <= 300 ? 0.5 : (k < 900 ? 0.009 : 0.0);  // 0.009 < 0.02 * 0.5
     trace.push_back(row);
   }
@@ -241,8 +242,8 @@ Trace<double> SyntheticTrace(Shape shape, int rows, double rate, unsigned seed) 
     row.road_m = 0.05 * std::sin(2.0 * kPi * 0.7 * t);
     row.body_disp_m = 0.04 * decay * std::sin(2.0 * kPi * 1.3 * t) + 0.01 * (1 - decay);
     row.wheel_disp_m = 0.02 * decay * std::sin(2.0 * kPi * 9.4 * t);
-    row.body_acc_mps2 = -0.04 * std::pow(2.0 * kPi * 1.3, 2) * decay *
-                        std::sin(2.0 * kPi * 1.3 * t);
+    row.body_acc_mps2 =
+        -0.04 * std::pow(2.0 * kPi * 1.3, 2) * decay * std::sin(2.0 * kPi * 1.3 * t);
     row.force_n = 800.0 * decay * std::cos(2.0 * kPi * 1.3 * t);
     row.current_a = 0.02 * decay * std::sin(2.0 * kPi * 2.0 * t);
     if (shape != Shape::kDecaying) {
@@ -263,14 +264,10 @@ Metrics Stream(const Trace<double>& trace, const MetricContext& ctx, long announ
   return streaming.Finish();
 }
 
-#ifndef TOL
-#define TOL 1e-9
-#endif
 void ExpectSameMetrics(const Metrics& streamed, const Metrics& stored) {
   for (const MetricInfo& info : kMetricTable) {
     const double want = stored.*info.member;
-    EXPECT_NEAR(streamed.*info.member, want, std::max(1e-12, TOL * std::abs(want)))
-        << info.name;
+    EXPECT_NEAR(streamed.*info.member, want, std::max(1e-12, 1e-9 * std::abs(want))) << info.name;
   }
 }
 

@@ -4,15 +4,13 @@
 #include <cmath>
 #include <complex>
 #include <numbers>
-
 #include <unsupported/Eigen/FFT>
 
 namespace afcis {
 
 std::vector<double> HannWindow(int length) {
   std::vector<double> w(length);
-  for (int n = 0; n < length; ++n)
-    w[n] = 0.5 - 0.5 * std::cos(2.0 * std::numbers::pi * n / length);
+  for (int n = 0; n < length; ++n) w[n] = 0.5 - 0.5 * std::cos(2.0 * std::numbers::pi * n / length);
   return w;
 }
 
@@ -79,8 +77,7 @@ BinRange BandBins(const std::vector<double>& frequency_hz, double lo_hz, double 
   const double centre = 0.5 * (lo_hz + hi_hz);
   int nearest = 0;
   for (int k = 1; k < static_cast<int>(frequency_hz.size()); ++k)
-    if (std::abs(frequency_hz[k] - centre) < std::abs(frequency_hz[nearest] - centre))
-      nearest = k;
+    if (std::abs(frequency_hz[k] - centre) < std::abs(frequency_hz[nearest] - centre)) nearest = k;
   return {nearest, nearest};
 }
 

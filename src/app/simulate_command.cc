@@ -1,0 +1,51 @@
+#include "app/simulate_command.h"
+
+#include <chrono>
+#include <sstream>
+
+#include "app/atomic_file.h"
+#include "app/gnuplot.h"
+#include "app/summary_json.h"
+#include "objectives/simulate_metrics.h"
+#include "objectives/trace_metrics.h"
+
+namespace afcis {
+
+Metrics TraceMetricsOf(const Study& study, const Trace<double>& trace) {
+  // r_end is the reference at the last planned sample, also for a run that stopped early.
+  const Road road = MakeRoad(study.config.road);
+  const double r_end = FinalReference(study.config, road, DesignShaper(study.config.shaper));
+  return ComputeMetrics(trace, MakeMetricContext(study.config, study.psd, r_end));
+}
+
+SimulateResult RunSimulate(const Study& study, const std::filesystem::path& out_dir) {
+  PrepareOutputDirectory(out_dir);
+  const auto start = std::chrono::steady_clock::now();
+  const TraceResult run = SimulateTrace(study.config);
+  SimulateResult result;
+  result.outcome = run.outcome;
+  result.metrics = TraceMetricsOf(study, run.trace);
+  result.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  std::ostringstream csv;
+  WriteTraceCsv(run.trace, csv);
+  WriteFileAtomically(out_dir / "traces.csv", csv.str());
+
+  nlohmann::json summary{{"study", study.meta.name},
+                         {"kind", "simulate"},
+                         {"source", study.source.string()},
+                         {"version", VersionJson()},
+                         {"outcome", OutcomeJson(run.outcome)},
+                         {"metrics", MetricsJson(result.metrics)},
+                         {"metric_units", MetricUnitsJson()},
+                         {"comfort", std::string(ComfortLabel(result.metrics.iso2631_wk_rms))},
+                         {"wall_time_s", result.wall_time_s},
+                         {"configuration", ConfigurationJson(study)}};
+  WriteFileAtomically(out_dir / "summary.json", summary.dump(2) + "\n");
+
+  PlotPaperSignals(out_dir, "signals", study.meta.name, {{study.meta.name, "traces.csv"}});
+  return result;
+}
+
+}  // namespace afcis

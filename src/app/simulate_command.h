@@ -1,0 +1,26 @@
+// `afcis simulate STUDY --out DIR`: one simulation, written as DIR/traces.csv
+// (MODEL.md section 6), DIR/summary.json (section-7 metrics, resolved
+// configuration, version, wall time) and DIR/signals.png with signals.gp.
+#pragma once
+
+#include <filesystem>
+
+#include "app/study_file.h"
+#include "objectives/metrics.h"
+#include "sim/simulator.h"
+
+namespace afcis {
+
+struct SimulateResult {
+  Metrics metrics;
+  SimulationOutcome outcome;
+  double wall_time_s = 0;
+};
+
+// Throws std::runtime_error on I/O failure; a diverged run is a result, not an error.
+SimulateResult RunSimulate(const Study& study, const std::filesystem::path& out_dir);
+
+// Metrics of a stored trace of this study (the trace form of MODEL.md section 7).
+Metrics TraceMetricsOf(const Study& study, const Trace<double>& trace);
+
+}  // namespace afcis

@@ -1,0 +1,47 @@
+#include "app/summary_json.h"
+
+#include <sstream>
+#include <toml++/toml.h>
+
+namespace afcis {
+
+nlohmann::json MetricsJson(const Metrics& metrics) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const MetricInfo& info : kMetricTable) j[std::string(info.name)] = metrics.*info.member;
+  return j;
+}
+
+nlohmann::json MetricUnitsJson() {
+  nlohmann::json j = nlohmann::json::object();
+  for (const MetricInfo& info : kMetricTable) j[std::string(info.name)] = std::string(info.unit);
+  return j;
+}
+
+nlohmann::json OutcomeJson(const SimulationOutcome& outcome) {
+  nlohmann::json j{{"diverged", outcome.diverged}, {"rows", outcome.rows}};
+  if (outcome.diverged) {
+    j["divergence_time_s"] = outcome.divergence_time;
+    j["reason"] = outcome.reason;
+  }
+  return j;
+}
+
+nlohmann::json ConfigurationJson(const Study& study) {
+  const toml::table resolved = toml::parse(ResolvedStudyToml(study));
+  std::ostringstream out;
+  out << toml::json_formatter{resolved};
+  return nlohmann::json::parse(out.str());
+}
+
+nlohmann::json VersionJson() {
+  return {{"afcis", AFCIS_VERSION},
+          {"compiler", __VERSION__},
+#ifdef NDEBUG
+          {"assertions", false}
+#else
+          {"assertions", true}
+#endif
+  };
+}
+
+}  // namespace afcis

@@ -1,0 +1,136 @@
+// The real `afcis` binary end to end: files written, their contracts, and the
+// exit status and message of bad input.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+#include "app/study_file.h"
+#include "sim/simulator.h"
+
+namespace afcis {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+  int status;
+  std::string output;  // stdout and stderr
+};
+
+CliRun Afcis(const std::string& args) {
+  const std::string command = std::string(AFCIS_BINARY) + " " + args + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf;
+  while (std::fgets(buf.data(), buf.size(), pipe)) out += buf.data();
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+fs::path FreshDir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("afcis_cli_test_" + name + "_" +
+                                                    std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string Slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+const fs::path kStudy = fs::path(AFCIS_SOURCE_DIR) / "studies/paper_2008/afcis_zvdd.toml";
+
+TEST(Cli, SimulateWritesTraceSummaryAndPlot) {
+  const fs::path out = FreshDir("simulate");
+  const CliRun run = Afcis("simulate " + kStudy.string() + " --out " + out.string());
+  ASSERT_EQ(run.status, 0) << run.output;
+  ASSERT_TRUE(fs::exists(out / "signals.png"));
+  ASSERT_TRUE(fs::exists(out / "signals.gp"));
+  EXPECT_GT(fs::file_size(out / "signals.png"), 10000u);
+
+  // traces.csv: the exact header, N + 1 rows, 17 significant digits that give
+  // back the in-process simulation bit for bit.
+  std::ifstream csv(out / "traces.csv");
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line, kTraceHeader);
+  const Study study = LoadStudy(kStudy);
+  const TraceResult expected = SimulateTrace(study.config);
+  std::size_t rows = 0;
+  double sum_acc2 = 0;
+  while (std::getline(csv, line)) {
+    std::stringstream cells(line);
+    std::string cell;
+    const auto want = Columns(expected.trace.at(rows));
+    for (int c = 0; c < kTraceColumns; ++c) {
+      std::getline(cells, cell, ',');
+      ASSERT_EQ(std::stod(cell), want[c]) << "row " << rows << " column " << c;
+    }
+    sum_acc2 += want[8] * want[8];
+    ++rows;
+  }
+  EXPECT_EQ(rows, 5001u);
+
+  const nlohmann::json summary = nlohmann::json::parse(Slurp(out / "summary.json"));
+  EXPECT_EQ(summary["study"], "paper_2008_afcis_zvdd");
+  EXPECT_FALSE(summary["outcome"]["diverged"].get<bool>());
+  EXPECT_NEAR(summary["metrics"]["rms_body_acc"].get<double>(), std::sqrt(sum_acc2 / rows), 1e-12);
+  EXPECT_EQ(summary["metric_units"]["rms_body_acc"], "m/s^2");
+  EXPECT_EQ(summary["configuration"]["shaper"]["type"], "zvdd");
+  EXPECT_GT(summary["wall_time_s"].get<double>(), 0.0);
+  EXPECT_TRUE(summary["version"].contains("afcis"));
+  for (const char* m : {"iso2631_wk_rms", "vdv", "settling_time", "mode_psd_db"})
+    EXPECT_TRUE(summary["metrics"].contains(m)) << m;
+}
+
+TEST(Cli, SetOverridesAnyKeyAndValidatePrintsIt) {
+  const CliRun run = Afcis("validate " + kStudy.string() + " --set controller.kp=25000");
+  ASSERT_EQ(run.status, 0) << run.output;
+  EXPECT_NE(run.output.find("kp = 25000"), std::string::npos) << run.output;
+}
+
+TEST(Cli, BadInputExitsWithTwoAndNamesThePlace) {
+  const fs::path dir = FreshDir("bad");
+  {
+    std::ofstream(dir / "bad.toml") << "[study]\nname = \"x\"\n[controller]\nrate = -5.0\n";
+  }
+  const CliRun run = Afcis("simulate " + (dir / "bad.toml").string() + " --out " + (dir / "o").string());
+  EXPECT_EQ(run.status, 2);
+  EXPECT_NE(run.output.find("bad.toml:4"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("controller.rate"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("-5"), std::string::npos) << run.output;
+  EXPECT_FALSE(fs::exists(dir / "o" / "summary.json"));
+
+  const CliRun missing = Afcis("simulate " + (dir / "nope.toml").string());
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_NE(missing.output.find("nope.toml"), std::string::npos) << missing.output;
+
+  const CliRun bad_set = Afcis("validate " + kStudy.string() + " --set controller.nope=1");
+  EXPECT_EQ(bad_set.status, 2);
+  EXPECT_NE(bad_set.output.find("controller.nope"), std::string::npos) << bad_set.output;
+
+  const CliRun no_command = Afcis("");
+  EXPECT_EQ(no_command.status, 2);
+}
+
+TEST(Cli, HelpForEveryCommand) {
+  for (const char* cmd : {"--help", "simulate --help", "validate --help"}) {
+    const CliRun run = Afcis(cmd);
+    EXPECT_EQ(run.status, 0) << cmd;
+    EXPECT_NE(run.output.find("Usage"), std::string::npos) << cmd << run.output;
+  }
+}
+
+}  // namespace
+}  // namespace afcis
