@@ -46,13 +46,19 @@ add_library(afcis_objectives STATIC ${AFCIS_OBJECTIVES_SOURCES})
 target_include_directories(afcis_objectives PUBLIC .)
 target_link_libraries(afcis_objectives PUBLIC afcis_kernel)
 
+# Optimisers: NLopt tuning, Ceres fitting, parallel execution.
+file(GLOB AFCIS_TUNERS_SOURCES CONFIGURE_DEPENDS tuners/*.cc)
+add_library(afcis_tuners STATIC ${AFCIS_TUNERS_SOURCES})
+target_include_directories(afcis_tuners PUBLIC .)
+target_link_libraries(afcis_tuners PUBLIC afcis_objectives NLopt::nlopt Ceres::ceres Threads::Threads)
+
 # Study files, results, reports: everything the CLI does, as a library the tests link.
 file(GLOB AFCIS_APP_SOURCES CONFIGURE_DEPENDS src/app/*.cc)
 list(FILTER AFCIS_APP_SOURCES EXCLUDE REGEX ".*/main\\.cc$")
 add_library(afcis_app STATIC ${AFCIS_APP_SOURCES})
 target_include_directories(afcis_app PUBLIC src)
 target_compile_definitions(afcis_app PUBLIC AFCIS_VERSION="${PROJECT_VERSION}")
-target_link_libraries(afcis_app PUBLIC afcis_objectives tomlplusplus::tomlplusplus
+target_link_libraries(afcis_app PUBLIC afcis_tuners tomlplusplus::tomlplusplus
   nlohmann_json::nlohmann_json SQLite::SQLite3 Threads::Threads)
 
 add_executable(afcis src/app/main.cc)
@@ -63,7 +69,7 @@ if(AFCIS_BUILD_TESTS)
   find_package(GTest REQUIRED)
   file(GLOB AFCIS_TEST_SOURCES CONFIGURE_DEPENDS tests/*_test.cc)
   add_executable(afcis_tests ${AFCIS_TEST_SOURCES})
-  target_link_libraries(afcis_tests PRIVATE afcis_app Ceres::ceres GTest::gtest_main)
+  target_link_libraries(afcis_tests PRIVATE afcis_app GTest::gtest_main)
   target_compile_definitions(afcis_tests PRIVATE
     AFCIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" AFCIS_BINARY="$<TARGET_FILE:afcis>")
   add_dependencies(afcis_tests afcis)

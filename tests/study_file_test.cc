@@ -143,7 +143,8 @@ void ExpectSameConfig(const SimulationConfig& a, const SimulationConfig& b) {
 
 TEST_F(StudyFileTest, AbsentSectionsGiveTheModelDefaults) {
   for (const std::string& text :
-       {std::string(), std::string("[vehicle]\n[actuator]\n[controller]\n[road]\n[simulation]\n")}) {
+       {std::string(),
+        std::string("[vehicle]\n[actuator]\n[controller]\n[road]\n[simulation]\n")}) {
     const Study s = Load(text);
     const SimulationConfig& c = s.config;
     EXPECT_EQ(s.meta.name, "a");
@@ -214,8 +215,10 @@ TEST_F(StudyFileTest, PresetIsAppliedFirstAndExplicitKeysOverrideIt) {
 
   // The explicit key wins wherever it stands relative to the preset.
   for (const std::string& text :
-       {std::string("[actuator]\nalpha = 1e13\n[vehicle]\nsprung_mass = 300\npreset = \"lin1997\"\n"),
-        std::string("[vehicle]\npreset = \"lin1997\"\nsprung_mass = 300\n[actuator]\nalpha = 1e13\n")}) {
+       {std::string(
+            "[actuator]\nalpha = 1e13\n[vehicle]\nsprung_mass = 300\npreset = \"lin1997\"\n"),
+        std::string(
+            "[vehicle]\npreset = \"lin1997\"\nsprung_mass = 300\n[actuator]\nalpha = 1e13\n")}) {
     const Study s = Load(text);
     EXPECT_EQ(s.config.actuator.alpha, 1e13);
     EXPECT_EQ(s.config.vehicle.sprung_mass, 300);
@@ -286,8 +289,8 @@ TEST_F(StudyFileTest, DuplicateKey) {
 
 TEST_F(StudyFileTest, UnknownSection) {
   const std::string m = LoadError("[study]\nname = \"x\"\n\n[controler]\nrate = 5\n");
-  ExpectContains(m, {File() + ":4:1: [controler]: unknown section; the sections are", "controller", "simulation",
-                     "tune"});
+  ExpectContains(m, {File() + ":4:1: [controler]: unknown section; the sections are", "controller",
+                     "simulation", "tune"});
 }
 
 TEST_F(StudyFileTest, UnknownKey) {
@@ -348,14 +351,14 @@ TEST_F(StudyFileTest, ShaperFrequencyAboveNyquist) {
                  {File() + ":8:13: shaper.modes.0.frequency = 50: must be < controller.rate / 2 "
                            "= 50 Hz"});
   // The rate given alone: the message points at it and names the default frequency.
-  ExpectContains(LoadError("[shaper]\ntype = \"zv\"\n", {"controller.rate=2"}),
-                 {"--set controller.rate=2: shaper.frequency = 1.32: must be < controller.rate / 2"});
+  ExpectContains(
+      LoadError("[shaper]\ntype = \"zv\"\n", {"controller.rate=2"}),
+      {"--set controller.rate=2: shaper.frequency = 1.32: must be < controller.rate / 2"});
 }
 
 TEST_F(StudyFileTest, OtherRelationsBetweenKeys) {
-  ExpectContains(
-      LoadError("[road]\ntype = \"iso8608\"\nband_low = 0.5\nband_high = 0.2\n"),
-      {File() + ":4:13: road.band_high = 0.2: must be > road.band_low = 0.5 cycle/m"});
+  ExpectContains(LoadError("[road]\ntype = \"iso8608\"\nband_low = 0.5\nband_high = 0.2\n"),
+                 {File() + ":4:13: road.band_high = 0.2: must be > road.band_low = 0.5 cycle/m"});
   ExpectContains(LoadError("[metrics]\npsd_band_low = 2\npsd_band_high = 1\n"),
                  {File() + ":3:17: metrics.psd_band_high = 1: must be > metrics.psd_band_low"});
   ExpectContains(LoadError("[controller]\nrate = 100\n[metrics]\npsd_band_high = 60\n"),
@@ -371,15 +374,16 @@ TEST_F(StudyFileTest, TraceTooLarge) {
                  {File() + ":4:12: simulation.duration = 1e5: must be <=", "controller.rate = 1e6",
                   "100000000001 rows", "limit of 50000000 rows"});
   // The largest trace that fits is accepted.
-  EXPECT_EQ(Load("[controller]\nrate = 1000\n[simulation]\nduration = 49999.999\n")
-                .config.SampleCount(),
-            49'999'999);
+  EXPECT_EQ(
+      Load("[controller]\nrate = 1000\n[simulation]\nduration = 49999.999\n").config.SampleCount(),
+      49'999'999);
 }
 
 TEST_F(StudyFileTest, RoadKeyNotApplicableToItsType) {
   EXPECT_EQ(LoadError("[road]\ntype = \"bump\"\namplitude = 0.01\n"),
-            File() + ":3:13: road.amplitude = 0.01: does not apply to road.type = \"bump\"; its "
-                     "keys are type, height, start, length");
+            File() +
+                ":3:13: road.amplitude = 0.01: does not apply to road.type = \"bump\"; its "
+                "keys are type, height, start, length");
   // The keys are checked against the type wherever the type stands.
   ExpectContains(LoadError("[road]\nrise = 0.1\ntype = \"sine\"\n"),
                  {File() + ":2:8: road.rise = 0.1: does not apply to road.type = \"sine\"",
@@ -480,8 +484,7 @@ TEST_F(StudyFileTest, SetNumberRangeErrors) {
   SimulationConfig c;
   EXPECT_EQ(ErrorOf([&] { SetNumber(c, "controller.rate", -5); }),
             "controller.rate = -5: must be > 0 Hz");
-  EXPECT_EQ(ErrorOf([&] { SetNumber(c, "shaper.damping", 1); }),
-            "shaper.damping = 1: must be < 1");
+  EXPECT_EQ(ErrorOf([&] { SetNumber(c, "shaper.damping", 1); }), "shaper.damping = 1: must be < 1");
   EXPECT_EQ(ErrorOf([&] { SetNumber(c, "simulation.substeps", 2.5); }),
             "simulation.substeps = 2.5: must be an integer");
   ExpectContains(ErrorOf([&] { SetNumber(c, "road.amplitude", 0.1); }),
@@ -531,9 +534,10 @@ TEST_F(StudyFileTest, CsvRejectsBadFiles) {
                  {(dir_ / "missing.csv").string() + ": no such file"});
 
   const fs::path file = Write("u.csv", "t,h\n0,0\n1,1\n1,2\n");
-  EXPECT_EQ(ErrorOf([&] { CheckStrictlyIncreasing(ReadCsvTable(file), 0, file); }),
-            file.string() +
-                ":4: column 1 \"t\" = 1: must be > 1, the previous row's value (strictly increasing)");
+  EXPECT_EQ(
+      ErrorOf([&] { CheckStrictlyIncreasing(ReadCsvTable(file), 0, file); }),
+      file.string() +
+          ":4: column 1 \"t\" = 1: must be > 1, the previous row's value (strictly increasing)");
 }
 
 TEST_F(StudyFileTest, CsvRoad) {
@@ -568,7 +572,8 @@ TEST_F(StudyFileTest, CsvRoad) {
 
 TEST_F(StudyFileTest, ResolvedStudyTomlRoundTrips) {
   const Study s = Load(
-      "[study]\nname = \"round-trip\"\nkind = \"compare\"\ndescription = \"tab\\t \\\"quoted\\\" é\"\n"
+      "[study]\nname = \"round-trip\"\nkind = \"compare\"\ndescription = \"tab\\t \\\"quoted\\\" "
+      "é\"\n"
       "[vehicle]\npreset = \"lin1997\"\nsprung_mass = 301.25\ntyre_contact = \"unilateral\"\n"
       "[actuator]\nbeta = 0.3\nvalve_time_constant = 0.0123456789012345678\n"
       "[controller]\ntype = \"pd\"\nrate = 2000\nkp = 24567.125\nkd = 0.1\n"
@@ -601,8 +606,8 @@ TEST_F(StudyFileTest, ResolvedStudyTomlRoundTrips) {
   EXPECT_EQ(text.find("length ="), std::string::npos);
 
   // The default study round-trips too, and an iso8608 road.
-  for (const std::string& src : {std::string(),
-                                std::string("[road]\ntype = \"iso8608\"\nclass = \"E\"\nseed = 7\n")}) {
+  for (const std::string& src :
+       {std::string(), std::string("[road]\ntype = \"iso8608\"\nclass = \"E\"\nseed = 7\n")}) {
     const Study d = Load(src);
     ExpectSameConfig(d.config, ParseStudy(ResolvedStudyToml(d), "d.toml", dir_).config);
   }

@@ -104,15 +104,12 @@ class TableBuilder {
     const std::size_t rows = table_.RowCount();
     if (rows < kMinDataRows)
       throw StudyError(table_.source + ": " + std::to_string(rows) + " data row" +
-                       (rows == 1 ? "" : "s") + ": need at least " +
-                       std::to_string(kMinDataRows));
+                       (rows == 1 ? "" : "s") + ": need at least " + std::to_string(kMinDataRows));
     return std::move(table_);
   }
 
  private:
-  std::string Where(std::size_t line) const {
-    return table_.source + ":" + std::to_string(line);
-  }
+  std::string Where(std::size_t line) const { return table_.source + ":" + std::to_string(line); }
   std::string ColumnText(std::size_t c) const {
     return "column " + std::to_string(c + 1) + " \"" + table_.columns[c] + "\"";
   }
@@ -190,8 +187,8 @@ std::size_t CsvTable::Column(std::string_view name) const {
   if (auto c = FindColumn(name)) return *c;
   std::string have;
   for (const std::string& column : columns) have += (have.empty() ? "" : ", ") + column;
-  throw StudyError(source + ": no column \"" + std::string(name) + "\" (the columns are " +
-                   have + ")");
+  throw StudyError(source + ": no column \"" + std::string(name) + "\" (the columns are " + have +
+                   ")");
 }
 
 CsvTable ReadCsvTable(const std::filesystem::path& file) {
@@ -203,9 +200,8 @@ CsvTable ReadCsvTable(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw StudyError(source + ": cannot open for reading");
   TableBuilder builder(source);
-  ForEachLine(in, source, [&](std::size_t number, std::string_view text) {
-    builder.Line(number, text);
-  });
+  ForEachLine(in, source,
+              [&](std::size_t number, std::string_view text) { builder.Line(number, text); });
   return builder.Finish();
 }
 

@@ -2,6 +2,7 @@
 
 #include <sys/wait.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <sstream>
 #include <stdexcept>
@@ -27,6 +28,65 @@ void RunGnuplot(const std::filesystem::path& dir, const std::string& script_name
                              " (exit status " + std::to_string(WEXITSTATUS(status)) +
                              "); is gnuplot installed (Debian package gnuplot-nox)?");
   }
+}
+
+namespace {
+
+std::string FormatHz(double hz) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g Hz", hz);
+  return buf;
+}
+
+std::string Preamble(const std::string& name, const std::string& size) {
+  return "set terminal pngcairo size " + size + " font ',10' noenhanced\n" +
+         "set output " + GnuplotQuote(name + ".png") + "\n" +
+         "set datafile separator ','\nset grid\nset key top right\n";
+}
+
+}  // namespace
+
+void PlotPsd(const std::filesystem::path& dir, const std::string& name, const std::string& title,
+             const std::string& csv_file, const std::vector<std::string>& labels,
+             const std::string& ylabel, double band_low, double band_high, double mode_hz,
+             double max_hz) {
+  std::ostringstream gp;
+  gp << "# Welch PSD around the first mode: redraw with `gnuplot " << name << ".gp`\n"
+     << Preamble(name, "1100,700") << "set title " << GnuplotQuote(title) << "\n"
+     << "set xlabel 'frequency (Hz)'\nset ylabel " << GnuplotQuote(ylabel) << "\n"
+     << "set logscale y\nset format y '%.0e'\nset xrange [0:" << max_hz << "]\n"
+     << "set obj 1 rect from " << band_low << ", graph 0 to " << band_high
+     << ", graph 1 fc rgb '#eeeeee' behind\n"
+     << "set arrow 1 from " << mode_hz << ", graph 0 to " << mode_hz
+     << ", graph 1 nohead dt 2 lc rgb 'black'\n"
+     << "set label 1 " << GnuplotQuote("first mode " + FormatHz(mode_hz))
+     << " at " << mode_hz << ", graph 0.95 offset 1,0\n"
+     << "plot ";
+  for (std::size_t i = 0; i < labels.size(); ++i) {
+    if (i) gp << ", \\\n     ";
+    gp << GnuplotQuote(csv_file) << " using 1:" << i + 2 << " with lines lw 1.5 title "
+       << GnuplotQuote(labels[i]);
+  }
+  gp << "\n";
+  WriteFileAtomically(dir / (name + ".gp"), gp.str());
+  RunGnuplot(dir, name + ".gp");
+}
+
+void PlotHistory(const std::filesystem::path& dir, const std::string& name,
+                 const std::string& title, const std::string& csv_file, const std::string& x,
+                 const std::string& y) {
+  std::ostringstream gp;
+  gp << "# Objective history: redraw with `gnuplot " << name << ".gp`\n"
+     << Preamble(name, "1100,600") << "set title " << GnuplotQuote(title) << "\n"
+     << "set xlabel " << GnuplotQuote(x) << "\nset ylabel " << GnuplotQuote(y) << "\n"
+     << "best = 1e300\nmin(a, b) = a < b ? a : b\n"
+     << "plot " << GnuplotQuote(csv_file) << " using (column(" << GnuplotQuote(x) << ")):(column("
+     << GnuplotQuote(y) << ")) with points pt 7 ps 0.5 title 'evaluation', \\\n     "
+     << GnuplotQuote(csv_file) << " using (column(" << GnuplotQuote(x)
+     << ")):(best = min(best, column(" << GnuplotQuote(y)
+     << "))) with steps lw 2 title 'best so far'\n";
+  WriteFileAtomically(dir / (name + ".gp"), gp.str());
+  RunGnuplot(dir, name + ".gp");
 }
 
 void PlotPaperSignals(const std::filesystem::path& dir, const std::string& name,

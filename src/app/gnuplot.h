@@ -19,6 +19,20 @@ struct TraceSeries {
 void PlotPaperSignals(const std::filesystem::path& dir, const std::string& name,
                       const std::string& title, const std::vector<TraceSeries>& series);
 
+// Writes DIR/NAME.gp drawing the PSD columns of `csv_file` (frequency_hz, then
+// one column per label) on a log scale up to `max_hz`, with the band
+// [band_low, band_high] shaded and `mode_hz` marked, and runs gnuplot.
+void PlotPsd(const std::filesystem::path& dir, const std::string& name, const std::string& title,
+             const std::string& csv_file, const std::vector<std::string>& labels,
+             const std::string& ylabel, double band_low, double band_high, double mode_hz,
+             double max_hz);
+
+// Writes DIR/NAME.gp plotting column `y` against column `x` of `csv_file`
+// (points), with the running minimum of y as a line, and runs gnuplot.
+void PlotHistory(const std::filesystem::path& dir, const std::string& name,
+                 const std::string& title, const std::string& csv_file, const std::string& x,
+                 const std::string& y);
+
 // Runs `gnuplot NAME.gp` in `dir`. Throws std::runtime_error when gnuplot is
 // missing or fails (the script stays, so the plot can be drawn later).
 void RunGnuplot(const std::filesystem::path& dir, const std::string& script_name);

@@ -2,15 +2,20 @@
 // Exit status: 0 success, 2 bad input (file, line, key, allowed range), 1 failed run.
 #include <CLI/CLI.hpp>
 
+#include <atomic>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <string>
 #include <vector>
 
+#include "app/catalog.h"
+#include "app/run_command.h"
 #include "app/simulate_command.h"
 #include "app/study_error.h"
 #include "app/study_file.h"
+#include "tuners/parallel_for.h"
 
 namespace {
 
@@ -20,11 +25,21 @@ using afcis::Study;
 constexpr int kBadInput = 2;
 constexpr int kRunFailed = 1;
 
+std::atomic<bool> g_interrupted{false};
+
+extern "C" void OnInterrupt(int) { g_interrupted.store(true); }
+
 struct Options {
   fs::path study;
   fs::path out;
+  fs::path results = "results";
+  int jobs = 0;
+  bool resume = false;
+  std::uint64_t seed = 0;
+  std::string list_study;
   std::vector<std::string> overrides;
   bool quiet = false;
+  afcis::TraceNoise noise;
 };
 
 void AddStudyOptions(CLI::App* cmd, Options& o) {
@@ -40,7 +55,7 @@ fs::path DefaultOutDir(const Study& study, const char* what) {
 int Simulate(const Options& o) {
   const Study study = afcis::LoadStudy(o.study, o.overrides);
   const fs::path out = o.out.empty() ? DefaultOutDir(study, "simulate") : o.out;
-  const afcis::SimulateResult r = afcis::RunSimulate(study, out);
+  const afcis::SimulateResult r = afcis::RunSimulate(study, out, o.noise);
   if (!o.quiet) {
     std::printf("%s: %ld samples in %.3f s%s\n", study.meta.name.c_str(), r.outcome.rows,
                 r.wall_time_s, r.outcome.diverged ? " (DIVERGED)" : "");
@@ -52,6 +67,38 @@ int Simulate(const Options& o) {
                 out.string().c_str());
   }
   return r.outcome.diverged ? kRunFailed : 0;
+}
+
+int Run(const Options& o, bool seed_given) {
+  const Study study = afcis::LoadStudy(o.study, o.overrides);
+  afcis::RunOptions run;
+  run.out = o.out;
+  run.results_root = o.results;
+  run.jobs = o.jobs > 0 ? o.jobs : afcis::DefaultJobs();
+  run.resume = o.resume;
+  if (seed_given) run.seed = o.seed;
+  run.quiet = o.quiet;
+  // Ctrl-C: finish the evaluation in progress, keep the best so far, mark the run.
+  std::signal(SIGINT, OnInterrupt);
+  const afcis::RunSummary r = afcis::RunStudy(study, run, &g_interrupted);
+  if (!o.quiet) {
+    std::printf("%s: run %s %s\n  report: %s\n", study.meta.name.c_str(), r.run_id.c_str(),
+                r.status.c_str(), (r.run_dir / "report.md").string().c_str());
+  }
+  return r.status == "finished" ? 0 : kRunFailed;
+}
+
+int List(const Options& o) {
+  afcis::Catalog catalog(o.results / "catalog.sqlite");
+  const auto runs = catalog.ListRuns(o.list_study.empty() ? std::nullopt
+                                                          : std::optional<std::string>(o.list_study));
+  std::printf("%-34s %-28s %-9s %-12s %7s %-21s %s\n", "run", "study", "kind", "status", "evals",
+              "started (UTC)", "directory");
+  for (const auto& r : runs)
+    std::printf("%-34s %-28s %-9s %-12s %7ld %-21s %s\n", r.run_id.c_str(), r.study.c_str(),
+                r.kind.c_str(), r.status.c_str(), r.evaluations, r.started.c_str(),
+                r.run_dir.c_str());
+  return 0;
 }
 
 int Validate(const Options& o) {
@@ -73,6 +120,24 @@ int main(int argc, char** argv) {
   CLI::App* simulate = app.add_subcommand("simulate", "Run one simulation of a study");
   AddStudyOptions(simulate, o);
   simulate->add_option("--out", o.out, "Output directory (default results/<study>/simulate)");
+  simulate->add_option("--noise", o.noise.fraction,
+                       "Gaussian noise on the written trace, as a fraction of each column's RMS")
+      ->check(CLI::Range(0.0, 1.0));
+  simulate->add_option("--noise-seed", o.noise.seed, "Seed of the trace noise");
+
+  CLI::App* run = app.add_subcommand("run", "Run a study of any kind into results/<study>/<run-id>/");
+  AddStudyOptions(run, o);
+  run->add_option("--out", o.out, "Run directory (default results/<study>/<run-id>)");
+  run->add_option("--results", o.results, "Results root holding catalog.sqlite")
+      ->capture_default_str();
+  run->add_option("--jobs", o.jobs, "Worker threads (default: all cores)")->check(CLI::Range(1, 4096));
+  run->add_flag("--resume", o.resume, "Finish an interrupted sweep");
+  CLI::Option* seed = run->add_option("--seed", o.seed, "Replace the study's seed");
+
+  CLI::App* list = app.add_subcommand("list", "Runs in the results catalogue");
+  list->add_option("--study", o.list_study, "Only runs of this study");
+  list->add_option("--results", o.results, "Results root holding catalog.sqlite")
+      ->capture_default_str();
 
   CLI::App* validate =
       app.add_subcommand("validate", "Parse and check a study; print the resolved configuration");
@@ -86,6 +151,8 @@ int main(int argc, char** argv) {
 
   try {
     if (*simulate) return Simulate(o);
+    if (*run) return Run(o, seed->count() > 0);
+    if (*list) return List(o);
     if (*validate) return Validate(o);
   } catch (const afcis::StudyError& e) {
     std::fprintf(stderr, "afcis: error: %s\n", e.what());

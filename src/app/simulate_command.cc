@@ -5,6 +5,7 @@
 
 #include "app/atomic_file.h"
 #include "app/gnuplot.h"
+#include "app/measurement_noise.h"
 #include "app/summary_json.h"
 #include "objectives/simulate_metrics.h"
 #include "objectives/trace_metrics.h"
@@ -18,16 +19,18 @@ Metrics TraceMetricsOf(const Study& study, const Trace<double>& trace) {
   return ComputeMetrics(trace, MakeMetricContext(study.config, study.psd, r_end));
 }
 
-SimulateResult RunSimulate(const Study& study, const std::filesystem::path& out_dir) {
+SimulateResult RunSimulate(const Study& study, const std::filesystem::path& out_dir,
+                           const TraceNoise& noise) {
   PrepareOutputDirectory(out_dir);
   const auto start = std::chrono::steady_clock::now();
-  const TraceResult run = SimulateTrace(study.config);
+  TraceResult run = SimulateTrace(study.config);
   SimulateResult result;
   result.outcome = run.outcome;
   result.metrics = TraceMetricsOf(study, run.trace);
   result.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
+  AddMeasurementNoise(run.trace, noise.fraction, noise.seed);
   std::ostringstream csv;
   WriteTraceCsv(run.trace, csv);
   WriteFileAtomically(out_dir / "traces.csv", csv.str());
@@ -41,6 +44,7 @@ SimulateResult RunSimulate(const Study& study, const std::filesystem::path& out_
                          {"metric_units", MetricUnitsJson()},
                          {"comfort", std::string(ComfortLabel(result.metrics.iso2631_wk_rms))},
                          {"wall_time_s", result.wall_time_s},
+                         {"trace_noise", {{"fraction", noise.fraction}, {"seed", noise.seed}}},
                          {"configuration", ConfigurationJson(study)}};
   WriteFileAtomically(out_dir / "summary.json", summary.dump(2) + "\n");
 

@@ -3,6 +3,7 @@
 // configuration, version, wall time) and DIR/signals.png with signals.gp.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 
 #include "app/study_file.h"
@@ -17,8 +18,16 @@ struct SimulateResult {
   double wall_time_s = 0;
 };
 
+// Synthetic measurement noise on the written trace (reference data for fits);
+// metrics are always of the noise-free simulation.
+struct TraceNoise {
+  double fraction = 0.0;  // standard deviation as a fraction of each column's RMS, >= 0
+  std::uint64_t seed = 1;
+};
+
 // Throws std::runtime_error on I/O failure; a diverged run is a result, not an error.
-SimulateResult RunSimulate(const Study& study, const std::filesystem::path& out_dir);
+SimulateResult RunSimulate(const Study& study, const std::filesystem::path& out_dir,
+                           const TraceNoise& noise = {});
 
 // Metrics of a stored trace of this study (the trace form of MODEL.md section 7).
 Metrics TraceMetricsOf(const Study& study, const Trace<double>& trace);

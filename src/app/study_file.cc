@@ -37,13 +37,27 @@ std::string Quote(std::string_view text) {
   std::string out = "\"";
   for (const char c : text) {
     switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\b': out += "\\b"; break;
-      case '\t': out += "\\t"; break;
-      case '\n': out += "\\n"; break;
-      case '\f': out += "\\f"; break;
-      case '\r': out += "\\r"; break;
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\b':
+        out += "\\b";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\f':
+        out += "\\f";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
       default:
         if (static_cast<unsigned char>(c) < 0x20 || c == 0x7F) {
           char buf[8];
@@ -82,9 +96,12 @@ std::string TypeRule(const KeySpec& spec) {
   const std::string unit =
       spec.unit.empty() || spec.unit == "-" ? std::string() : " " + std::string(spec.unit);
   switch (spec.kind) {
-    case KeyKind::kReal: return "must be a number in " + spec.RangeText() + unit;
-    case KeyKind::kInteger: return "must be an integer in " + spec.RangeText() + unit;
-    case KeyKind::kEnum: return "must be a string, one of " + spec.RangeText();
+    case KeyKind::kReal:
+      return "must be a number in " + spec.RangeText() + unit;
+    case KeyKind::kInteger:
+      return "must be an integer in " + spec.RangeText() + unit;
+    case KeyKind::kEnum:
+      return "must be a string, one of " + spec.RangeText();
     case KeyKind::kString:
       return "must be a string" +
              (spec.text_rule.empty() ? std::string() : " (" + std::string(spec.text_rule) + ")");
@@ -192,13 +209,12 @@ class StudyReader {
   void CheckSections(const toml::table& doc) const {
     for (const auto& [name, node] : InFileOrder(doc)) {
       if (Contains(kStudySections, name)) {
-        if (!node->is_table())
-          Fail(*node, name, "must be a table: [" + std::string(name) + "]");
+        if (!node->is_table()) Fail(*node, name, "must be a table: [" + std::string(name) + "]");
       } else if (!Contains(kDeferredSections, name)) {
         const std::string subject =
-            node->is_table() ? Location(*node, source_name_) + ": [" + std::string(name) +
-                                   "]: unknown section"
-                             : NodeSubject(*node, name, source_name_) + ": unknown top-level key";
+            node->is_table()
+                ? Location(*node, source_name_) + ": [" + std::string(name) + "]: unknown section"
+                : NodeSubject(*node, name, source_name_) + ": unknown top-level key";
         throw StudyError(subject + "; the sections are " + JoinNames(kStudySections) + ", " +
                          JoinNames(kDeferredSections));
       }
@@ -235,15 +251,14 @@ class StudyReader {
     if (section == "shaper") allowed += ", modes ([[shaper.modes]])";
     Fail(node, path,
          "unknown key; the keys of [" + std::string(section) + "]" +
-             (section == "road" ? " with road.type = \"" + std::string(RoadTypeName(road_type)) +
-                                      "\""
-                                : std::string()) +
+             (section == "road"
+                  ? " with road.type = \"" + std::string(RoadTypeName(road_type)) + "\""
+                  : std::string()) +
              " are " + allowed);
   }
 
   // Checks the node's type and the value's range, then stores it.
-  void Set(const KeySpec& spec, const toml::node& node, const std::string& path,
-           std::size_t mode) {
+  void Set(const KeySpec& spec, const toml::node& node, const std::string& path, std::size_t mode) {
     const KeyRef ref{&study_.meta, &study_.config, &study_.psd, mode};
     switch (spec.kind) {
       case KeyKind::kReal: {
@@ -261,8 +276,9 @@ class StudyReader {
       case KeyKind::kInteger: {
         const auto* i = node.as_integer();
         if (i == nullptr)
-          Fail(node, path,
-               TypeRule(spec) + (node.is_floating_point() ? " (no decimal point or exponent)" : ""));
+          Fail(
+              node, path,
+              TypeRule(spec) + (node.is_floating_point() ? " (no decimal point or exponent)" : ""));
         // Compared as integers: bounds are exact, values beyond 2^53 are not as doubles.
         const std::int64_t value = i->get();
         if (value < static_cast<std::int64_t>(spec.lower))
@@ -373,8 +389,7 @@ toml::table& ChildTable(toml::table& parent, std::string_view name, const std::s
 
 }  // namespace
 
-std::string NodeSubject(const toml::node& node, std::string_view path,
-                        std::string_view fallback) {
+std::string NodeSubject(const toml::node& node, std::string_view path, std::string_view fallback) {
   if (IsOverride(node.source())) return *node.source().path;
   const std::string value = Render(node);
   return Location(node, fallback) + ": " + std::string(path) +
@@ -441,15 +456,13 @@ Study InterpretStudy(toml::table document, const std::string& source_name,
 }
 
 Study ParseStudy(std::string_view toml_text, const std::string& source_name,
-                 const std::filesystem::path& base_dir,
-                 const std::vector<std::string>& overrides) {
+                 const std::filesystem::path& base_dir, const std::vector<std::string>& overrides) {
   toml::table document;
   try {
     document = toml::parse(toml_text, std::string_view(source_name));
   } catch (const toml::parse_error& e) {
     throw StudyError(source_name + ":" + std::to_string(e.source().begin.line) + ":" +
-                     std::to_string(e.source().begin.column) + ": " +
-                     std::string(e.description()));
+                     std::to_string(e.source().begin.column) + ": " + std::string(e.description()));
   }
   for (const std::string& o : overrides) ApplyOverride(document, o);
   return InterpretStudy(std::move(document), source_name, base_dir);

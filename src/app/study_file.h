@@ -19,13 +19,13 @@
 // entries appends one (set its type first: type is required).
 #pragma once
 
+#include <toml++/toml.h>
+
 #include <array>
 #include <filesystem>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <toml++/toml.h>
 
 #include "app/study_meta.h"
 #include "objectives/metrics.h"
@@ -39,8 +39,8 @@ inline constexpr std::array<std::string_view, 8> kStudySections{
 // Sections read by the layers that run compare, tune, sweep and fit studies:
 // accepted here and kept, uninterpreted, in Study::document. Any other
 // top-level name is an error.
-inline constexpr std::array<std::string_view, 6> kDeferredSections{
-    "variants", "objective", "constraints", "tune", "sweep", "fit"};
+inline constexpr std::array<std::string_view, 7> kDeferredSections{
+    "variants", "compare", "objective", "constraints", "tune", "sweep", "fit"};
 
 struct Study {
   StudyMeta meta;
@@ -52,8 +52,7 @@ struct Study {
 };
 
 // Reads `file`; relative paths in it resolve against its directory.
-Study LoadStudy(const std::filesystem::path& file,
-                const std::vector<std::string>& overrides = {});
+Study LoadStudy(const std::filesystem::path& file, const std::vector<std::string>& overrides = {});
 
 // `source_name` is used in messages and, if it is a valid study name, its stem
 // is the default study.name (else "study").

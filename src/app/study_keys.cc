@@ -21,10 +21,8 @@ constexpr std::array<std::string_view, 3> kControllerTypeNames{"passive", "pd", 
 constexpr std::array<std::string_view, 2> kReferenceNames{"road", "zero"};
 constexpr std::array<std::string_view, 6> kShaperTypeNames{"none", "zv",   "zvd",
                                                            "zvdd", "zvdn", "ei"};
-constexpr std::array<std::string_view, 5> kRoadTypeNames{"bump", "step", "sine", "iso8608",
-                                                         "csv"};
-constexpr std::array<std::string_view, 8> kRoadClassNames{"A", "B", "C", "D",
-                                                          "E", "F", "G", "H"};
+constexpr std::array<std::string_view, 5> kRoadTypeNames{"bump", "step", "sine", "iso8608", "csv"};
+constexpr std::array<std::string_view, 8> kRoadClassNames{"A", "B", "C", "D", "E", "F", "G", "H"};
 constexpr std::array<std::string_view, 2> kIntegratorNames{"rk4", "cvode"};
 
 constexpr std::array<std::string_view, kTraceColumns> SplitTraceHeader() {
@@ -70,18 +68,21 @@ void ApplyPreset(const KeyRef& t, std::string_view name) {
   t.config->actuator = ActuatorPreset(preset);
 }
 
+// The table reads best one key per block: not reformatted.
+// clang-format off
 // Accessor pairs for the table: `owner` is meta, config or psd of KeyRef/KeyView.
 #define AFCIS_NUMBER(owner, field)                                                  \
   .get_number = [](const KeyView& t) { return static_cast<double>(t.owner->field); }, \
   .set_number = [](const KeyRef& t, double v) {                                     \
     t.owner->field = static_cast<std::remove_cvref_t<decltype(t.owner->field)>>(v); \
   }
-#define AFCIS_CHOICE(owner, field, names)                                                  \
-  .get_text = [](const KeyView& t) {                                                       \
-    return std::string(names[static_cast<std::size_t>(t.owner->field)]);                  \
-  },                                                                                       \
-  .set_text = [](const KeyRef& t, std::string_view s) {                                    \
-    t.owner->field = static_cast<std::remove_cvref_t<decltype(t.owner->field)>>(IndexOf(names, s)); \
+#define AFCIS_CHOICE(owner, field, names)                                          \
+  .get_text = [](const KeyView& t) {                                               \
+    return std::string(names[static_cast<std::size_t>(t.owner->field)]);          \
+  },                                                                               \
+  .set_text = [](const KeyRef& t, std::string_view s) {                            \
+    using Enum = std::remove_cvref_t<decltype(t.owner->field)>;                    \
+    t.owner->field = static_cast<Enum>(IndexOf(names, s));                         \
   }
 #define AFCIS_TEXT(owner, field)                                                        \
   .get_text = [](const KeyView& t) { return std::string(t.owner->field); },              \
@@ -276,6 +277,7 @@ const KeySpec kKeys[] = {
 #undef AFCIS_TEXT
 #undef AFCIS_CHOICE
 #undef AFCIS_NUMBER
+// clang-format on
 
 constexpr std::string_view kModePrefix = "shaper.modes.";
 constexpr std::string_view kModePattern = "shaper.modes.N.";
@@ -302,15 +304,20 @@ bool Matches(const KeySpec& spec, std::string_view path) {
 }
 
 std::string UnitSuffix(std::string_view unit) {
-  if (unit.empty() || unit == "-") return "";
-  return " " + std::string(unit);
+  std::string suffix;
+  if (unit.empty() || unit == "-") return suffix;
+  suffix += ' ';
+  suffix += unit;
+  return suffix;
 }
 
 std::string QuotedList(std::span<const std::string_view> names, std::string_view separator) {
   std::string out;
   for (std::string_view name : names) {
     if (!out.empty()) out += separator;
-    out += "\"" + std::string(name) + "\"";
+    out += '"';
+    out += name;
+    out += '"';
   }
   return out;
 }
@@ -323,9 +330,8 @@ std::pair<const KeySpec*, std::size_t> ConfigKey(const SimulationConfig& config,
   const KeySpec* spec = FindKey(path, config.road.type);
   if (spec == nullptr) {
     if (FindKey(path) != nullptr)
-      throw StudyError(p + ": does not apply to road.type = \"" +
-                       RoadTypeName(config.road.type) + "\"; its keys are " +
-                       KeyNameList("road", config.road.type));
+      throw StudyError(p + ": does not apply to road.type = \"" + RoadTypeName(config.road.type) +
+                       "\"; its keys are " + KeyNameList("road", config.road.type));
     throw StudyError(p + ": no such key; see `afcis validate` for the keys");
   }
   if (spec->Section() == "study" || spec->Section() == "metrics")
@@ -461,16 +467,14 @@ void SetText(SimulationConfig& config, std::string_view path, std::string_view t
   spec->set_text(KeyRef{.config = &config, .mode = mode}, text);
 }
 
-std::optional<KeyConflict> FindKeyConflict(const SimulationConfig& config,
-                                           const PsdOptions& psd) {
+std::optional<KeyConflict> FindKeyConflict(const SimulationConfig& config, const PsdOptions& psd) {
   const double rate = config.controller.rate;
   const double nyquist = 0.5 * rate;
   const std::string at_rate = "controller.rate = " + FormatNumber(rate) + " Hz";
   const std::string nyquist_text = "must be < controller.rate / 2 = " + FormatNumber(nyquist) +
                                    " Hz (the Nyquist frequency at " + at_rate + ")";
 
-  auto mode_conflict = [&](const ShaperMode& mode,
-                           std::string key) -> std::optional<KeyConflict> {
+  auto mode_conflict = [&](const ShaperMode& mode, std::string key) -> std::optional<KeyConflict> {
     if (mode.type == ShaperType::kNone || mode.frequency < nyquist) return std::nullopt;
     return KeyConflict{std::move(key), "controller.rate", mode.frequency, nyquist_text};
   };
@@ -496,13 +500,12 @@ std::optional<KeyConflict> FindKeyConflict(const SimulationConfig& config,
   const double duration = config.simulation.duration;
   const double samples = duration * rate;
   if (!(samples + 1.0 <= static_cast<double>(kMaxTraceRows)))
-    return KeyConflict{
-        "simulation.duration", "controller.rate", duration,
-        "must be <= " + FormatNumber(static_cast<double>(kMaxTraceRows - 1) / rate) + " s at " + at_rate +
-            ": the trace would have duration * rate + 1 = " +
-            std::to_string(static_cast<long long>(std::floor(samples)) + 1) +
-            " rows, more than the limit of " + std::to_string(kMaxTraceRows) +
-            " rows (about 5.6 GB); shorten the duration or lower the rate"};
+    return KeyConflict{"simulation.duration", "controller.rate", duration,
+                       "must be <= " + FormatNumber(static_cast<double>(kMaxTraceRows - 1) / rate) +
+                           " s at " + at_rate + ": the trace would have duration * rate + 1 = " +
+                           std::to_string(static_cast<long long>(std::floor(samples)) + 1) +
+                           " rows, more than the limit of " + std::to_string(kMaxTraceRows) +
+                           " rows (about 5.6 GB); shorten the duration or lower the rate"};
   const double whole = std::round(samples);
   if (std::abs(samples - whole) > 1e-9 * std::max(1.0, whole))
     return KeyConflict{"simulation.duration", "controller.rate", duration,

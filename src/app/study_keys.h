@@ -74,7 +74,7 @@ struct KeySpec {
   void (*set_text)(const KeyRef&, std::string_view) = nullptr;
 
   bool Numeric() const { return kind == KeyKind::kReal || kind == KeyKind::kInteger; }
-  bool Indexed() const;            // a shaper.modes.N.* key
+  bool Indexed() const;              // a shaper.modes.N.* key
   std::string_view Section() const;  // "controller"
   std::string_view Name() const;     // "kp": the last component
   // "(0, 1e6]", "[1, 1000]", "\"rk4\" | \"cvode\"", the text rule, or "any text".
@@ -101,8 +101,7 @@ std::optional<std::size_t> ModeIndex(std::string_view path);
 std::vector<const KeySpec*> SectionKeys(std::string_view section,
                                         std::optional<RoadType> road_type = std::nullopt);
 // "a, b, c": the names of SectionKeys, for messages.
-std::string KeyNameList(std::string_view section,
-                        std::optional<RoadType> road_type = std::nullopt);
+std::string KeyNameList(std::string_view section, std::optional<RoadType> road_type = std::nullopt);
 
 // Access by path to the values in a SimulationConfig, for tuners and sweeps
 // (study.* and metrics.* keys are not in it and are refused). Road keys resolve
@@ -132,8 +131,7 @@ inline constexpr long long kMaxTraceRows = 50'000'000;  // about 5.6 GB at 14 do
 // iso8608 band_high > band_low; metrics psd_band_high > psd_band_low and
 // <= rate / 2; duration * rate + 1 <= kMaxTraceRows; duration * rate within a
 // relative 1e-9 of a whole number N >= 1 of sample periods.
-std::optional<KeyConflict> FindKeyConflict(const SimulationConfig& config,
-                                           const PsdOptions& psd);
+std::optional<KeyConflict> FindKeyConflict(const SimulationConfig& config, const PsdOptions& psd);
 
 // Shortest text that reads back to the same double, exponent without '+' or
 // leading zeros: 1e5, 4.515e13, 3.35e-4, 0.05, 1000.

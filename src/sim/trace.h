@@ -4,6 +4,7 @@
 
 #include <array>
 #include <iosfwd>
+#include <string_view>
 #include <vector>
 
 namespace afcis {
@@ -42,6 +43,11 @@ using Trace = std::vector<TraceRow<T>>;
 inline constexpr const char* kTraceHeader =
     "time_s,road_m,body_disp_m,body_vel_mps,wheel_disp_m,wheel_vel_mps,pressure_pa,"
     "spool_m,body_acc_mps2,force_n,current_a,reference_m,susp_defl_m,tyre_defl_m";
+
+inline constexpr std::array<std::string_view, 14> kTraceColumnNames{
+    "time_s",      "road_m",        "body_disp_m", "body_vel_mps", "wheel_disp_m",
+    "wheel_vel_mps", "pressure_pa", "spool_m",     "body_acc_mps2", "force_n",
+    "current_a",   "reference_m",   "susp_defl_m", "tyre_defl_m"};
 
 void WriteTraceCsv(const Trace<double>& trace, std::ostream& out);
 

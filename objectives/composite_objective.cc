@@ -1,0 +1,87 @@
+#include "objectives/composite_objective.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "objectives/simulate_metrics.h"
+
+namespace afcis {
+namespace {
+
+bool IsLevelDb(const MetricInfo& m) { return m.name == "mode_psd_db"; }
+
+}  // namespace
+
+CompositeObjective::CompositeObjective(ObjectiveSpec spec, std::vector<Scenario> scenarios,
+                                       PsdOptions psd)
+    : spec_(std::move(spec)), scenarios_(std::move(scenarios)), psd_(psd) {
+  if (scenarios_.empty()) throw std::invalid_argument("objective: no scenario");
+  for (const Scenario& s : scenarios_) {
+    roads_.push_back(MakeRoad(s.config.road));
+    SimulationConfig passive = s.config;
+    passive.controller.type = ControllerType::kPassive;
+    const ImpulseSequence none = DesignShaper(ShaperParams{});
+    const MetricRun run = SimulateMetrics(passive, psd_, roads_.back(), none);
+    passive_.push_back({run.metrics, run.outcome});
+    if (!spec_.normalise) continue;
+    for (const WeightedMetric& t : spec_.terms) {
+      if (!IsLevelDb(t.metric) && run.metrics.*t.metric.member == 0.0)
+        warnings_.push_back(std::string(t.metric.name) + " is 0 for the passive car in scenario '" +
+                            s.name + "': taken raw there, not normalised");
+    }
+  }
+}
+
+double CompositeObjective::ScenarioObjective(std::size_t s, const Metrics& m) const {
+  double j = 0;
+  for (const WeightedMetric& t : spec_.terms) {
+    const double value = m.*t.metric.member;
+    const double base = passive_[s].metrics.*t.metric.member;
+    double term = value;
+    if (spec_.normalise) {
+      if (IsLevelDb(t.metric)) {
+        term = std::pow(10.0, (value - base) / 10.0);
+      } else if (base != 0.0) {
+        term = value / base;
+      }
+    }
+    j += t.weight * term;
+  }
+  return j;
+}
+
+Evaluation CompositeObjective::Evaluate(const std::vector<SimulationConfig>& candidates) const {
+  if (candidates.size() != scenarios_.size())
+    throw std::invalid_argument("objective: one candidate configuration per scenario expected");
+  Evaluation e;
+  e.constraints.assign(spec_.constraints.size(), -std::numeric_limits<double>::infinity());
+  double sum = 0, worst = -std::numeric_limits<double>::infinity();
+  for (std::size_t s = 0; s < candidates.size(); ++s) {
+    const MetricRun run =
+        SimulateMetrics(candidates[s], psd_, roads_[s], DesignShaper(candidates[s].shaper));
+    e.scenarios.push_back({run.metrics, run.outcome});
+    double j;
+    if (run.outcome.diverged) {
+      ++e.diverged_scenarios;
+      j = spec_.divergence_penalty;
+    } else {
+      j = ScenarioObjective(s, run.metrics);
+    }
+    sum += j;
+    worst = std::max(worst, j);
+    for (std::size_t c = 0; c < spec_.constraints.size(); ++c) {
+      const MetricConstraint& k = spec_.constraints[c];
+      const double scale = k.max != 0.0 ? std::abs(k.max) : 1.0;
+      const double g = run.outcome.diverged ? 1.0 : (run.metrics.*k.metric.member - k.max) / scale;
+      e.constraints[c] = std::max(e.constraints[c], g);
+    }
+  }
+  e.objective = spec_.aggregate == Aggregate::kMean ? sum / candidates.size() : worst;
+  e.feasible = e.diverged_scenarios == 0;
+  for (double g : e.constraints) e.feasible = e.feasible && g <= 0.0;
+  return e;
+}
+
+}  // namespace afcis

@@ -1,0 +1,212 @@
+#include "app/catalog.h"
+
+#include <sqlite3.h>
+
+#include <chrono>
+#include <ctime>
+#include <memory>
+#include <stdexcept>
+
+namespace afcis {
+namespace {
+
+using Statement = std::unique_ptr<sqlite3_stmt, decltype(&sqlite3_finalize)>;
+
+[[noreturn]] void Fail(sqlite3* db, const std::string& what) {
+  throw std::runtime_error("results catalogue: " + what + ": " + sqlite3_errmsg(db));
+}
+
+Statement Prepare(sqlite3* db, const char* sql) {
+  sqlite3_stmt* stmt = nullptr;
+  if (sqlite3_prepare_v2(db, sql, -1, &stmt, nullptr) != SQLITE_OK) Fail(db, "prepare");
+  return Statement(stmt, &sqlite3_finalize);
+}
+
+void Bind(sqlite3_stmt* s, int i, const std::string& text) {
+  sqlite3_bind_text(s, i, text.c_str(), static_cast<int>(text.size()), SQLITE_TRANSIENT);
+}
+
+std::string Text(sqlite3_stmt* s, int col) {
+  const auto* p = sqlite3_column_text(s, col);
+  return p ? reinterpret_cast<const char*>(p) : "";
+}
+
+constexpr const char* kSchema = R"sql(
+CREATE TABLE IF NOT EXISTS runs (
+  id INTEGER PRIMARY KEY,
+  run_id TEXT NOT NULL UNIQUE,
+  study TEXT NOT NULL,
+  kind TEXT NOT NULL,
+  study_hash TEXT NOT NULL,
+  seed INTEGER NOT NULL,
+  started TEXT NOT NULL,
+  ended TEXT,
+  status TEXT NOT NULL,
+  run_dir TEXT NOT NULL
+);
+CREATE TABLE IF NOT EXISTS evaluations (
+  run INTEGER NOT NULL REFERENCES runs(id),
+  idx INTEGER NOT NULL,
+  start INTEGER NOT NULL,
+  parameters TEXT NOT NULL,
+  objective REAL,
+  feasible INTEGER NOT NULL,
+  diverged INTEGER NOT NULL,
+  metrics TEXT NOT NULL,
+  PRIMARY KEY (run, start, idx)
+);
+CREATE INDEX IF NOT EXISTS runs_by_study ON runs(study);
+)sql";
+
+}  // namespace
+
+std::string UtcNow() {
+  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+Catalog::Catalog(const std::filesystem::path& file) {
+  std::error_code ec;
+  if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path(), ec);
+  if (sqlite3_open(file.c_str(), &db_) != SQLITE_OK) {
+    const std::string msg = db_ ? sqlite3_errmsg(db_) : "out of memory";
+    sqlite3_close(db_);
+    throw std::runtime_error("results catalogue: cannot open " + file.string() + ": " + msg);
+  }
+  sqlite3_busy_timeout(db_, 10000);
+  try {
+    Execute("PRAGMA journal_mode=WAL;");
+    Execute("PRAGMA synchronous=NORMAL;");
+    Execute("PRAGMA foreign_keys=ON;");
+    Execute(kSchema);
+  } catch (...) {
+    sqlite3_close(db_);
+    throw;
+  }
+}
+
+Catalog::~Catalog() { sqlite3_close(db_); }
+
+void Catalog::Execute(const char* sql) {
+  char* err = nullptr;
+  if (sqlite3_exec(db_, sql, nullptr, nullptr, &err) != SQLITE_OK) {
+    const std::string msg = err ? err : "unknown error";
+    sqlite3_free(err);
+    throw std::runtime_error(std::string("results catalogue: ") + msg);
+  }
+}
+
+long Catalog::BeginRun(const RunRow& run) {
+  std::lock_guard lock(mutex_);
+  Statement s = Prepare(db_,
+                        "INSERT INTO runs (run_id, study, kind, study_hash, seed, started, status, "
+                        "run_dir) VALUES (?, ?, ?, ?, ?, ?, 'running', ?)");
+  Bind(s.get(), 1, run.run_id);
+  Bind(s.get(), 2, run.study);
+  Bind(s.get(), 3, run.kind);
+  Bind(s.get(), 4, run.study_hash);
+  sqlite3_bind_int64(s.get(), 5, static_cast<sqlite3_int64>(run.seed));
+  Bind(s.get(), 6, run.started.empty() ? UtcNow() : run.started);
+  Bind(s.get(), 7, run.run_dir);
+  if (sqlite3_step(s.get()) != SQLITE_DONE) Fail(db_, "insert run " + run.run_id);
+  return static_cast<long>(sqlite3_last_insert_rowid(db_));
+}
+
+void Catalog::FinishRun(long run, const std::string& status) {
+  std::lock_guard lock(mutex_);
+  Statement s = Prepare(db_, "UPDATE runs SET ended = ?, status = ? WHERE id = ?");
+  Bind(s.get(), 1, UtcNow());
+  Bind(s.get(), 2, status);
+  sqlite3_bind_int64(s.get(), 3, run);
+  if (sqlite3_step(s.get()) != SQLITE_DONE) Fail(db_, "finish run");
+}
+
+void Catalog::AddEvaluations(long run, const std::vector<EvaluationRow>& rows) {
+  if (rows.empty()) return;
+  std::lock_guard lock(mutex_);
+  Execute("BEGIN IMMEDIATE;");
+  try {
+    Statement s = Prepare(db_,
+                          "INSERT INTO evaluations (run, idx, start, parameters, objective, "
+                          "feasible, diverged, metrics) VALUES (?, ?, ?, ?, ?, ?, ?, ?)");
+    for (const EvaluationRow& r : rows) {
+      sqlite3_reset(s.get());
+      sqlite3_bind_int64(s.get(), 1, run);
+      sqlite3_bind_int64(s.get(), 2, r.idx);
+      sqlite3_bind_int(s.get(), 3, r.start);
+      Bind(s.get(), 4, r.parameters);
+      sqlite3_bind_double(s.get(), 5, r.objective);
+      sqlite3_bind_int(s.get(), 6, r.feasible);
+      sqlite3_bind_int(s.get(), 7, r.diverged);
+      Bind(s.get(), 8, r.metrics);
+      if (sqlite3_step(s.get()) != SQLITE_DONE) Fail(db_, "insert evaluation");
+    }
+    Execute("COMMIT;");
+  } catch (...) {
+    sqlite3_exec(db_, "ROLLBACK;", nullptr, nullptr, nullptr);
+    throw;
+  }
+}
+
+std::vector<RunRow> Catalog::ListRuns(const std::optional<std::string>& study) {
+  std::lock_guard lock(mutex_);
+  Statement s = Prepare(
+      db_,
+      "SELECT r.id, r.run_id, r.study, r.kind, r.study_hash, r.seed, r.started, "
+      "COALESCE(r.ended, ''), r.status, r.run_dir, "
+      "(SELECT COUNT(*) FROM evaluations e WHERE e.run = r.id) "
+      "FROM runs r WHERE (?1 IS NULL OR r.study = ?1) ORDER BY r.id");
+  if (study) Bind(s.get(), 1, *study);
+  std::vector<RunRow> out;
+  while (sqlite3_step(s.get()) == SQLITE_ROW) {
+    RunRow r;
+    r.id = static_cast<long>(sqlite3_column_int64(s.get(), 0));
+    r.run_id = Text(s.get(), 1);
+    r.study = Text(s.get(), 2);
+    r.kind = Text(s.get(), 3);
+    r.study_hash = Text(s.get(), 4);
+    r.seed = static_cast<std::uint64_t>(sqlite3_column_int64(s.get(), 5));
+    r.started = Text(s.get(), 6);
+    r.ended = Text(s.get(), 7);
+    r.status = Text(s.get(), 8);
+    r.run_dir = Text(s.get(), 9);
+    r.evaluations = static_cast<long>(sqlite3_column_int64(s.get(), 10));
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+std::vector<EvaluationRow> Catalog::Evaluations(long run) {
+  std::lock_guard lock(mutex_);
+  Statement s = Prepare(db_,
+                        "SELECT idx, start, parameters, objective, feasible, diverged, metrics "
+                        "FROM evaluations WHERE run = ? ORDER BY start, idx");
+  sqlite3_bind_int64(s.get(), 1, run);
+  std::vector<EvaluationRow> out;
+  while (sqlite3_step(s.get()) == SQLITE_ROW) {
+    EvaluationRow r;
+    r.idx = static_cast<long>(sqlite3_column_int64(s.get(), 0));
+    r.start = sqlite3_column_int(s.get(), 1);
+    r.parameters = Text(s.get(), 2);
+    r.objective = sqlite3_column_double(s.get(), 3);
+    r.feasible = sqlite3_column_int(s.get(), 4) != 0;
+    r.diverged = sqlite3_column_int(s.get(), 5) != 0;
+    r.metrics = Text(s.get(), 6);
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+std::string Catalog::IntegrityCheck() {
+  std::lock_guard lock(mutex_);
+  Statement s = Prepare(db_, "PRAGMA integrity_check");
+  std::string result;
+  while (sqlite3_step(s.get()) == SQLITE_ROW) result += Text(s.get(), 0);
+  return result;
+}
+
+}  // namespace afcis

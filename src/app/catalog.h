@@ -1,0 +1,72 @@
+// The results catalogue results/catalog.sqlite (DESIGN.md "Results"): one row
+// per run and one per evaluation, in WAL mode, written by one connection (the
+// process that runs the study; worker threads hand their rows to it).
+//   runs(id, run_id, study, kind, study_hash, seed, started, ended, status, run_dir)
+//   evaluations(run, start, idx, parameters, objective, feasible, diverged, metrics),
+//   keyed by (run, start, idx): a tuning start and its evaluation, or a sweep point
+// parameters and metrics are JSON objects. Times are UTC ISO 8601.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+struct sqlite3;
+
+namespace afcis {
+
+struct RunRow {
+  long id = 0;
+  std::string run_id;
+  std::string study;
+  std::string kind;
+  std::string study_hash;
+  std::uint64_t seed = 0;
+  std::string started;
+  std::string ended;
+  std::string status;  // running, finished, failed, interrupted
+  std::string run_dir;
+  long evaluations = 0;
+};
+
+struct EvaluationRow {
+  long idx = 0;
+  int start = 0;
+  std::string parameters;  // JSON object
+  double objective = 0;
+  bool feasible = true;
+  bool diverged = false;
+  std::string metrics;  // JSON object
+};
+
+class Catalog {
+ public:
+  // Opens or creates the file (and its directory). Throws std::runtime_error.
+  explicit Catalog(const std::filesystem::path& file);
+  ~Catalog();
+  Catalog(const Catalog&) = delete;
+  Catalog& operator=(const Catalog&) = delete;
+
+  // Inserts a run with status "running"; returns its id.
+  long BeginRun(const RunRow& run);
+  void FinishRun(long run, const std::string& status);
+  // One transaction for the batch. Thread-safe.
+  void AddEvaluations(long run, const std::vector<EvaluationRow>& rows);
+  std::vector<RunRow> ListRuns(const std::optional<std::string>& study = std::nullopt);
+  std::vector<EvaluationRow> Evaluations(long run);
+  std::string IntegrityCheck();  // "ok" when intact
+
+ private:
+  void Execute(const char* sql);
+
+  sqlite3* db_ = nullptr;
+  std::mutex mutex_;
+};
+
+// Current UTC time as 2026-12-14T21:45:00Z.
+std::string UtcNow();
+
+}  // namespace afcis

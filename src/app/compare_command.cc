@@ -1,0 +1,180 @@
+#include "app/compare_command.h"
+
+#include <cstdio>
+#include <sstream>
+
+#include "app/atomic_file.h"
+#include "app/gnuplot.h"
+#include "app/progress.h"
+#include "app/report_table.h"
+#include "app/section_reader.h"
+#include "app/simulate_command.h"
+#include "app/study_error.h"
+#include "app/study_variants.h"
+#include "app/summary_json.h"
+#include "signal/welch_psd.h"
+#include "tuners/parallel_for.h"
+
+namespace afcis {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct VariantRun {
+  std::string name;
+  nlohmann::json overrides;
+  Study study;
+  TraceResult run;
+  Metrics metrics;
+  std::string dir;  // relative to the run directory
+};
+
+std::string Slug(std::size_t index, const std::string& name) {
+  std::string slug = std::to_string(index) + "-";
+  for (char c : name) slug += std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' ? c : '_';
+  return slug;
+}
+
+std::vector<double> ColumnOf(const Trace<double>& trace, int column) {
+  std::vector<double> x;
+  x.reserve(trace.size());
+  for (const auto& row : trace) x.push_back(Columns(row)[column]);
+  return x;
+}
+
+std::string ReportMarkdown(const Study& study, const std::vector<VariantRun>& v,
+                           std::size_t baseline, double mode_hz) {
+  std::ostringstream md;
+  md << "# " << study.meta.name << ": comparison\n\n";
+  if (!study.meta.description.empty()) md << study.meta.description << "\n\n";
+  md << "Variants on the same road (" << RoadTypeName(study.config.road.type)
+     << "), baseline for the PSD reduction: **" << v[baseline].name << "**. PSD of `"
+     << std::string(kTraceColumnNames[study.psd.column]) << "`, peak in " << Sig(study.psd.band_low) << "-"
+     << Sig(study.psd.band_high) << " Hz (first mode of the passive car at " << Sig(mode_hz, 3)
+     << " Hz).\n\n";
+  MarkdownTable t({"variant", "RMS acc (m/s^2)", "peak acc (m/s^2)", "ISO 2631 Wk RMS (m/s^2)",
+                   "comfort", "max susp defl (m)", "RMS tyre defl (m)", "settling (s)",
+                   "PSD at mode (dB)", "reduction vs " + v[baseline].name + " (dB)"});
+  for (const VariantRun& r : v) {
+    const Metrics& m = r.metrics;
+    const double limit = r.study.config.vehicle.deflection_limit;
+    t.Row({r.name + (r.run.outcome.diverged ? " (diverged)" : ""), Sig(m.rms_body_acc),
+           Sig(m.peak_body_acc), Sig(m.iso2631_wk_rms), std::string(ComfortLabel(m.iso2631_wk_rms)),
+           Sig(m.max_susp_defl) + (m.max_susp_defl > limit ? " > limit" : ""),
+           Sig(m.rms_tyre_defl), Sig(m.settling_time),
+           Sig(m.mode_psd_db), Sig(v[baseline].metrics.mode_psd_db - m.mode_psd_db, 3)});
+  }
+  md << t.Render() << "\n![four signals](signals.png)\n\n![PSD around the first mode](psd.png)\n";
+  return md.str();
+}
+
+}  // namespace
+
+nlohmann::json RunCompare(const Study& study, const RunContext& ctx, Catalog& catalog, long run) {
+  const std::string file = study.source.string();
+  std::vector<NamedStudy> named = ReadNamedStudies(study, "variants");
+  if (named.empty())
+    throw StudyError(file + ": kind = \"compare\" needs [[variants]] tables (name + overrides)");
+
+  const auto compare_view = study.document.at_path("compare");
+  SectionReader section(compare_view ? compare_view.as_table() : nullptr, "compare", file);
+  const std::string baseline_name = section.Text("baseline", named.front().name);
+  section.Finish();
+
+  std::vector<VariantRun> variants;
+  variants.push_back({"passive", nlohmann::json{{"controller.type", "passive"}},
+                      WithOverrides(study, {"controller.type=\"passive\""}), {}, {}, ""});
+  for (NamedStudy& n : named) variants.push_back({n.name, n.overrides, std::move(n.study), {}, {}, ""});
+  std::size_t baseline = variants.size();
+  for (std::size_t i = 1; i < variants.size(); ++i)
+    if (variants[i].name == baseline_name) baseline = i;
+  if (baseline == variants.size())
+    throw StudyError(file + ": compare.baseline = \"" + baseline_name +
+                     "\": must be the name of one of the [[variants]]");
+
+  Progress progress("compare " + study.meta.name, static_cast<long>(variants.size()), ctx.quiet);
+  std::atomic<long> done{0};
+  ParallelFor(static_cast<long>(variants.size()), ctx.jobs, [&](long i) {
+    VariantRun& v = variants[i];
+    v.run = SimulateTrace(v.study.config);
+    v.metrics = TraceMetricsOf(v.study, v.run.trace);
+    progress.Update(++done);
+  });
+  progress.Finish();
+
+  const fs::path dir = ctx.run_dir;
+  std::vector<TraceSeries> series;
+  std::vector<EvaluationRow> rows;
+  for (std::size_t i = 0; i < variants.size(); ++i) {
+    VariantRun& v = variants[i];
+    v.dir = "variants/" + Slug(i, v.name);
+    fs::create_directories(dir / v.dir);
+    std::ostringstream csv;
+    WriteTraceCsv(v.run.trace, csv);
+    WriteFileAtomically(dir / v.dir / "traces.csv", csv.str());
+    series.push_back({v.name, v.dir + "/traces.csv"});
+    rows.push_back({static_cast<long>(i), 0, v.overrides.dump(), v.metrics.rms_body_acc,
+                    !v.run.outcome.diverged, v.run.outcome.diverged, MetricsJson(v.metrics).dump()});
+  }
+  catalog.AddEvaluations(run, rows);
+
+  // PSD of every variant on one frequency grid (same length and rate).
+  const double rate = study.config.controller.rate;
+  std::vector<WelchPsd> psd;
+  for (const VariantRun& v : variants)
+    psd.push_back(ComputeWelchPsd(ColumnOf(v.run.trace, study.psd.column), rate,
+                                  study.psd.max_segment));
+  const BinRange bins = BandBins(psd[0].frequency_hz, study.psd.band_low, study.psd.band_high);
+  std::size_t mode_bin = bins.first;
+  for (int k = bins.first; k <= bins.last; ++k)
+    if (psd[0].density[k] > psd[0].density[mode_bin]) mode_bin = k;
+  const double mode_hz = psd[0].frequency_hz.empty() ? 0.0 : psd[0].frequency_hz[mode_bin];
+  std::ostringstream psd_csv;
+  psd_csv << "frequency_hz";
+  std::vector<std::string> labels;
+  for (const VariantRun& v : variants) {
+    psd_csv << "," << v.name;
+    labels.push_back(v.name);
+  }
+  psd_csv << "\n";
+  char buf[40];
+  for (std::size_t k = 0; k < psd[0].frequency_hz.size(); ++k) {
+    std::snprintf(buf, sizeof buf, "%.17g", psd[0].frequency_hz[k]);
+    psd_csv << buf;
+    for (const WelchPsd& p : psd) {
+      const bool same = k < p.density.size() && p.frequency_hz.size() == psd[0].frequency_hz.size();
+      std::snprintf(buf, sizeof buf, ",%.17g", same ? p.density[k] : 0.0);
+      psd_csv << buf;
+    }
+    psd_csv << "\n";
+  }
+  WriteFileAtomically(dir / "psd.csv", psd_csv.str());
+
+  PlotPaperSignals(dir, "signals", study.meta.name, series);
+  const std::string column = std::string(kTraceColumnNames[study.psd.column]);
+  PlotPsd(dir, "psd", study.meta.name + ": Welch PSD of " + column, "psd.csv", labels,
+          "PSD of " + column + " (unit^2/Hz)", study.psd.band_low, study.psd.band_high, mode_hz,
+          std::min(rate / 2, 3.0 * study.psd.band_high));
+
+  nlohmann::json list = nlohmann::json::array();
+  for (const VariantRun& v : variants) {
+    list.push_back({{"name", v.name},
+                    {"overrides", v.overrides},
+                    {"outcome", OutcomeJson(v.run.outcome)},
+                    {"metrics", MetricsJson(v.metrics)},
+                    {"comfort", std::string(ComfortLabel(v.metrics.iso2631_wk_rms))},
+                    {"mode_psd_reduction_db",
+                     variants[baseline].metrics.mode_psd_db - v.metrics.mode_psd_db},
+                    {"traces", v.dir + "/traces.csv"}});
+  }
+  nlohmann::json summary{{"kind", "compare"},
+                         {"baseline", variants[baseline].name},
+                         {"first_mode_hz", mode_hz},
+                         {"psd_signal", column},
+                         {"variants", list},
+                         {"metric_units", MetricUnitsJson()}};
+  WriteFileAtomically(dir / "report.md", ReportMarkdown(study, variants, baseline, mode_hz));
+  return summary;
+}
+
+}  // namespace afcis

@@ -1,0 +1,139 @@
+#include "app/run_command.h"
+
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+
+#include "app/atomic_file.h"
+#include "app/catalog.h"
+#include "app/compare_command.h"
+#include "app/fit_command.h"
+#include "app/run_context.h"
+#include "app/simulate_command.h"
+#include "app/study_error.h"
+#include "app/summary_json.h"
+#include "app/tune_command.h"
+
+namespace afcis {
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* KindName(StudyKind kind) {
+  switch (kind) {
+    case StudyKind::kSimulate: return "simulate";
+    case StudyKind::kCompare: return "compare";
+    case StudyKind::kTune: return "tune";
+    case StudyKind::kSweep: return "sweep";
+    case StudyKind::kFit: return "fit";
+  }
+  return "?";
+}
+
+std::string CompactUtc() {
+  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y%m%dT%H%M%SZ", &tm);
+  return buf;
+}
+
+// The seed the run uses: --seed, else the study's [tune] or [sweep] seed.
+std::uint64_t EffectiveSeed(const Study& study, const RunOptions& options) {
+  if (options.seed) return *options.seed;
+  for (const char* path : {"tune.seed", "sweep.seed"})
+    if (auto seed = study.document.at_path(path).value<std::int64_t>()) return *seed;
+  return 1;
+}
+
+nlohmann::json SimulateKind(const Study& study, const RunContext& ctx, Catalog& catalog, long run) {
+  const SimulateResult r = RunSimulate(study, ctx.run_dir);
+  catalog.AddEvaluations(run, {{0, 0, "{}", r.metrics.rms_body_acc, !r.outcome.diverged,
+                                r.outcome.diverged, MetricsJson(r.metrics).dump()}});
+  std::string md = "# " + study.meta.name + "\n\n" + study.meta.description +
+                   "\n\nOne simulation: see `summary.json` for every metric.\n\n"
+                   "![four signals](signals.png)\n";
+  WriteFileAtomically(ctx.run_dir / "report.md", md);
+  return {{"kind", "simulate"},
+          {"outcome", OutcomeJson(r.outcome)},
+          {"metrics", MetricsJson(r.metrics)},
+          {"metric_units", MetricUnitsJson()}};
+}
+
+}  // namespace
+
+std::string StudyHash(const Study& study) {
+  const std::string text = ConfigurationJson(study).dump();
+  std::uint64_t h = 14695981039346656037ull;
+  for (unsigned char c : text) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+RunSummary RunStudy(const Study& study, const RunOptions& options,
+                    const std::atomic<bool>* interrupted) {
+  if (options.resume)
+    throw StudyError("--resume: only sweep studies resume, and sweeps are not in this version");
+  const std::string hash = StudyHash(study);
+  RunSummary summary;
+  summary.run_id = CompactUtc() + "-" + hash.substr(0, 8);
+  fs::path dir = options.out.empty() ? options.results_root / study.meta.name / summary.run_id
+                                     : options.out;
+  for (int n = 2; options.out.empty() && fs::exists(dir); ++n)
+    dir = options.results_root / study.meta.name / (summary.run_id + "-" + std::to_string(n));
+  if (options.out.empty()) summary.run_id = dir.filename().string();
+  summary.run_dir = dir;
+  PrepareOutputDirectory(dir);
+  WriteFileAtomically(dir / "study.toml", ResolvedStudyToml(study));
+
+  RunContext ctx;
+  ctx.run_dir = dir;
+  ctx.jobs = options.jobs;
+  ctx.seed = options.seed;
+  ctx.quiet = options.quiet;
+  ctx.interrupted = interrupted;
+
+  const std::uint64_t seed = EffectiveSeed(study, options);
+  Catalog catalog(options.results_root / "catalog.sqlite");
+  const std::string started = UtcNow();
+  const long run = catalog.BeginRun({0, summary.run_id, study.meta.name, KindName(study.meta.kind),
+                                     hash, seed, started, "", "", fs::absolute(dir).string(), 0});
+  const auto t0 = std::chrono::steady_clock::now();
+  nlohmann::json result;
+  try {
+    switch (study.meta.kind) {
+      case StudyKind::kSimulate: result = SimulateKind(study, ctx, catalog, run); break;
+      case StudyKind::kCompare: result = RunCompare(study, ctx, catalog, run); break;
+      case StudyKind::kTune: result = RunTune(study, ctx, catalog, run); break;
+      case StudyKind::kFit: result = RunFit(study, ctx); break;
+      case StudyKind::kSweep:
+        throw StudyError(study.source.string() +
+                         ": study.kind = \"sweep\": sweeps are not in this version of afcis");
+    }
+  } catch (...) {
+    catalog.FinishRun(run, "failed");
+    throw;
+  }
+  summary.status = ctx.Interrupted() ? "interrupted" : "finished";
+  result["study"] = study.meta.name;
+  result["run_id"] = summary.run_id;
+  result["status"] = summary.status;
+  result["seed"] = seed;
+  result["study_hash"] = hash;
+  result["started"] = started;
+  result["ended"] = UtcNow();
+  result["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  result["version"] = VersionJson();
+  result["source"] = study.source.string();
+  result["configuration"] = ConfigurationJson(study);
+  WriteFileAtomically(dir / "summary.json", result.dump(2) + "\n");
+  catalog.FinishRun(run, summary.status);
+  return summary;
+}
+
+}  // namespace afcis

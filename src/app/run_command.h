@@ -1,0 +1,40 @@
+// `afcis run STUDY`: one run of any study kind into results/<study>/<run-id>/
+// (or --out), with the resolved study.toml, summary.json and report.md, and a
+// row in the results catalogue for the run and for each evaluation.
+// run-id = <UTC start, 20261214T214500Z>-<first 8 hex digits of the study hash>.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "app/study_file.h"
+
+namespace afcis {
+
+struct RunOptions {
+  std::filesystem::path out;                        // empty: results_root/<study>/<run-id>
+  std::filesystem::path results_root = "results";  // holds catalog.sqlite
+  int jobs = 1;
+  bool resume = false;
+  std::optional<std::uint64_t> seed;
+  bool quiet = false;
+};
+
+struct RunSummary {
+  std::string run_id;
+  std::filesystem::path run_dir;
+  std::string status;  // finished, failed, interrupted
+};
+
+// FNV-1a 64 of the resolved configuration (canonical JSON), as 16 hex digits.
+std::string StudyHash(const Study& study);
+
+// Throws StudyError for bad input found while running, std::exception on failure
+// (the catalogue row is then marked "failed").
+RunSummary RunStudy(const Study& study, const RunOptions& options,
+                    const std::atomic<bool>* interrupted);
+
+}  // namespace afcis

@@ -1,0 +1,216 @@
+#include "app/tune_command.h"
+
+#include <cmath>
+#include <cstdio>
+#include <mutex>
+#include <sstream>
+
+#include "app/atomic_file.h"
+#include "app/gnuplot.h"
+#include "app/progress.h"
+#include "app/report_table.h"
+#include "app/simulate_command.h"
+#include "app/study_keys.h"
+#include "app/summary_json.h"
+#include "app/tune_spec.h"
+
+namespace afcis {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Mean over scenarios of every metric, in kMetricTable order (history columns).
+std::vector<double> MeanMetrics(const Evaluation& e) {
+  std::vector<double> mean(kMetricTable.size(), 0.0);
+  for (const ScenarioOutcome& s : e.scenarios)
+    for (std::size_t m = 0; m < kMetricTable.size(); ++m)
+      mean[m] += s.metrics.*kMetricTable[m].member / e.scenarios.size();
+  return mean;
+}
+
+std::string Number(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+std::string HistoryCsv(const TuneSpec& spec, const SearchResult& r) {
+  std::ostringstream csv;
+  csv << "evaluation,start,index";
+  for (const SearchVariable& v : spec.variables) csv << "," << v.name;
+  csv << ",objective,merit,feasible,diverged";
+  for (const MetricConstraint& c : spec.objective.constraints) csv << ",g_" << c.metric.name;
+  for (const MetricInfo& m : kMetricTable) csv << "," << m.name;
+  csv << "\n";
+  long n = 0;
+  for (const EvaluationRecord& e : r.history) {
+    csv << n++ << "," << e.start << "," << e.index;
+    for (double x : e.x) csv << "," << Number(x);
+    csv << "," << Number(e.value.objective) << "," << Number(e.merit) << "," << e.feasible << ","
+        << e.value.diverged;
+    for (double g : e.value.constraints) csv << "," << Number(g);
+    for (double m : e.value.extras) csv << "," << Number(m);
+    csv << "\n";
+  }
+  return csv.str();
+}
+
+nlohmann::json ParametersJson(const TuneSpec& spec, const std::vector<double>& x) {
+  nlohmann::json j = nlohmann::json::object();
+  for (std::size_t i = 0; i < x.size(); ++i) j[spec.variables[i].name] = x[i];
+  return j;
+}
+
+// The study with the tuned values, as a simulate study (deferred sections dropped).
+Study TunedStudy(const Study& study, const TuneSpec& spec, const std::vector<double>& x) {
+  Study tuned = study;
+  for (const char* section : {"tune", "objective", "constraints", "variants", "compare", "sweep"})
+    tuned.document.erase(section);
+  std::vector<std::string> overrides{"study.kind=\"simulate\""};
+  for (std::size_t i = 0; i < x.size(); ++i)
+    overrides.push_back(spec.variables[i].name + "=" + FormatNumber(x[i]));
+  toml::table doc = tuned.document;
+  for (const std::string& o : overrides) ApplyOverride(doc, o);
+  return InterpretStudy(std::move(doc), study.source.string(), study.base_dir);
+}
+
+}  // namespace
+
+nlohmann::json RunTune(const Study& study, const RunContext& ctx, Catalog& catalog, long run) {
+  TuneSpec spec = ReadTuneSpec(study);
+  spec.search.jobs = ctx.jobs;
+  if (ctx.seed) spec.search.seed = *ctx.seed;
+
+  std::vector<Scenario> scenarios;
+  for (const NamedStudy& s : spec.scenarios) scenarios.push_back({s.name, s.study.config});
+  const CompositeObjective objective(spec.objective, scenarios, study.psd);
+
+  SearchProblem problem;
+  problem.constraint_count = static_cast<int>(spec.objective.constraints.size());
+  problem.evaluate = [&](std::span<const double> x) {
+    const Evaluation e = objective.Evaluate(ApplyVariables(spec.scenarios, spec.variables, x));
+    return ProblemValue{e.objective, e.constraints, e.diverged_scenarios > 0, MeanMetrics(e)};
+  };
+
+  const long budget = spec.search.max_evals * spec.search.starts;
+  Progress progress("tune " + study.meta.name, budget, ctx.quiet);
+  std::mutex mutex;
+  std::vector<EvaluationRow> pending;
+  long done = 0, diverged = 0;
+  double best = std::nan("");
+  auto flush = [&] {
+    catalog.AddEvaluations(run, pending);
+    pending.clear();
+  };
+  auto on_evaluation = [&](const EvaluationRecord& e) {
+    std::lock_guard lock(mutex);
+    ++done;
+    diverged += e.value.diverged;
+    if (e.feasible && !(e.value.objective >= best)) best = e.value.objective;
+    nlohmann::json metrics = nlohmann::json::object();
+    for (std::size_t m = 0; m < kMetricTable.size(); ++m)
+      metrics[std::string(kMetricTable[m].name)] = e.value.extras[m];
+    pending.push_back({e.index, e.start,
+                       ParametersJson(spec, e.x).dump(), e.value.objective, e.feasible,
+                       e.value.diverged, metrics.dump()});
+    if (pending.size() >= 64) flush();
+    progress.Update(done, best);
+  };
+  const auto start = std::chrono::steady_clock::now();
+  const SearchResult result = Search(problem, spec.variables, spec.search, ctx.interrupted, on_evaluation);
+  flush();
+  progress.Finish();
+  const double search_time =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  const fs::path dir = ctx.run_dir;
+  WriteFileAtomically(dir / "history.csv", HistoryCsv(spec, result));
+  PlotHistory(dir, "history", study.meta.name + ": objective per evaluation", "history.csv",
+              "evaluation", "objective");
+
+  const Study tuned = TunedStudy(study, spec, result.best_x);
+  WriteFileAtomically(dir / "tuned.toml", ResolvedStudyToml(tuned));
+  const SimulateResult tuned_run = RunSimulate(tuned, dir / "tuned");
+  std::vector<double> x_initial;
+  for (const SearchVariable& v : spec.variables) x_initial.push_back(v.initial);
+  const SimulateResult initial_run = RunSimulate(TunedStudy(study, spec, x_initial), dir / "initial");
+
+  nlohmann::json constraints = nlohmann::json::array();
+  for (std::size_t c = 0; c < spec.objective.constraints.size(); ++c) {
+    const MetricConstraint& k = spec.objective.constraints[c];
+    constraints.push_back({{"metric", k.metric.name},
+                           {"max", k.max},
+                           {"tuned_value", tuned_run.metrics.*k.metric.member},
+                           {"g_scaled", result.best.value.constraints[c]}});
+  }
+  nlohmann::json starts = nlohmann::json::array();
+  for (const StartOutcome& s : result.starts)
+    starts.push_back({{"start", s.start},
+                      {"x0", ParametersJson(spec, s.x0)},
+                      {"nlopt_code", s.nlopt_code},
+                      {"message", s.message},
+                      {"evaluations", s.evaluations}});
+  nlohmann::json passive = nlohmann::json::object();
+  for (std::size_t s = 0; s < objective.passive().size(); ++s)
+    passive[objective.scenarios()[s].name] = MetricsJson(objective.passive()[s].metrics);
+  nlohmann::json warnings = objective.warnings();
+  const double rms_change = tuned_run.metrics.rms_body_acc / initial_run.metrics.rms_body_acc - 1;
+
+  nlohmann::json summary{
+      {"kind", "tune"},
+      {"algorithm", spec.search.algorithm},
+      {"native_constraints", result.native_constraints},
+      {"interrupted", result.interrupted},
+      {"evaluations", static_cast<long>(result.history.size())},
+      {"diverged_evaluations", diverged},
+      {"search_time_s", search_time},
+      {"best",
+       {{"parameters", ParametersJson(spec, result.best_x)},
+        {"objective", result.best.value.objective},
+        {"feasible", result.best.feasible},
+        {"start", result.best.start},
+        {"index", result.best.index}}},
+      {"constraints", constraints},
+      {"tuned_metrics", MetricsJson(tuned_run.metrics)},
+      {"initial_metrics", MetricsJson(initial_run.metrics)},
+      {"rms_body_acc_change", rms_change},
+      {"passive_metrics", passive},
+      {"starts", starts},
+      {"warnings", warnings},
+      {"tuned_study", "tuned.toml"},
+      {"metric_units", MetricUnitsJson()}};
+
+  std::ostringstream md;
+  md << "# " << study.meta.name << ": tuning\n\n";
+  if (!study.meta.description.empty()) md << study.meta.description << "\n\n";
+  md << "NLopt `" << spec.search.algorithm << "`, " << result.history.size() << " evaluations over "
+     << spec.search.starts << " start(s) in " << Sig(search_time, 3) << " s ("
+     << (result.native_constraints ? "native constraints" : "constraints as a penalty") << ")"
+     << (result.interrupted ? ", **interrupted**: best so far" : "") << ". Best point "
+     << (result.best.feasible ? "feasible" : "**infeasible**") << ", objective "
+     << Sig(result.best.value.objective, 6) << ".\n\n";
+  MarkdownTable vars({"variable", "initial", "lower", "upper", "tuned"});
+  for (std::size_t i = 0; i < spec.variables.size(); ++i) {
+    const SearchVariable& v = spec.variables[i];
+    vars.Row({"`" + v.name + "`", Sig(v.initial, 6), Sig(v.lower), Sig(v.upper),
+              Sig(result.best_x[i], 6)});
+  }
+  md << vars.Render() << "\n";
+  MarkdownTable metrics({"metric", "unit", "initial", "tuned", "change"});
+  for (const MetricInfo& m : kMetricTable) {
+    const double a = initial_run.metrics.*m.member, b = tuned_run.metrics.*m.member;
+    metrics.Row({std::string(m.name), std::string(m.unit), Sig(a), Sig(b),
+                 a != 0 && m.name != "mode_psd_db" ? Sig(100 * (b / a - 1), 3) + " %"
+                                                   : Sig(b - a, 3)});
+  }
+  md << metrics.Render() << "\n";
+  for (const auto& c : constraints)
+    md << "Constraint `" << c["metric"].get<std::string>() << " <= " << Sig(c["max"].get<double>())
+       << "`: tuned value " << Sig(c["tuned_value"].get<double>(), 6) << ".\n";
+  md << "\nRun `afcis simulate tuned.toml` to reproduce the tuned metrics.\n\n"
+     << "![objective history](history.png)\n\n![tuned signals](tuned/signals.png)\n";
+  WriteFileAtomically(dir / "report.md", md.str());
+  return summary;
+}
+
+}  // namespace afcis

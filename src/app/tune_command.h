@@ -1,0 +1,19 @@
+// `kind = "tune"`: NLopt search over study keys (tune_spec.h) minimising the
+// composite objective subject to the constraints. Writes RUN_DIR/history.csv
+// (one row per evaluation), history.png/.gp, tuned.toml (the study with the
+// best values, kind = "simulate": `afcis simulate tuned.toml` reproduces the
+// reported metrics exactly), tuned/ and initial/ (simulate outputs of the tuned
+// and the untuned study), summary.json and report.md.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include "app/catalog.h"
+#include "app/run_context.h"
+#include "app/study_file.h"
+
+namespace afcis {
+
+nlohmann::json RunTune(const Study& study, const RunContext& ctx, Catalog& catalog, long run);
+
+}  // namespace afcis

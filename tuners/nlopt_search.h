@@ -1,0 +1,102 @@
+// Derivative-free search with NLopt behind a small wrapper (pagmo's style):
+// any NLopt algorithm by name, bounds, log-scaled variables, inequality
+// constraints natively where the algorithm supports them and otherwise as a
+// stated penalty, stopping criteria, and multi-start from a seeded Latin
+// hypercube run in parallel.
+//
+// The optimiser works on normalised coordinates u in [0, 1]^n:
+//   linear: x = lower + u (upper - lower),   log: x = lower (upper/lower)^u,
+// so xtol_rel is a tolerance on each variable as a fraction of its (log) range.
+// Penalty (algorithms without native constraints):
+//   merit = f + penalty_weight * sum_c max(0, g_c).
+// The best point is the feasible evaluation with the lowest objective; if none
+// is feasible, the one with the lowest merit. Ties go to the earlier start,
+// then the earlier evaluation, so the result does not depend on `jobs`.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace afcis {
+
+struct SearchVariable {
+  std::string name;
+  double lower = 0;
+  double upper = 1;
+  double initial = 0.5;
+  bool log_scale = false;  // requires 0 < lower
+};
+
+struct SearchSettings {
+  std::string algorithm = "LN_BOBYQA";        // an NLopt name without the NLOPT_ prefix
+  std::string local_algorithm = "LN_BOBYQA";  // for AUGLAG and MLSL
+  long max_evals = 200;         // per start, >= 1
+  double max_time = 0;          // s per start, 0 = no limit
+  double ftol_rel = 1e-6;       // 0 = off
+  double xtol_rel = 1e-6;       // fraction of each variable's range, 0 = off
+  int starts = 1;               // start 0 at the initial point, others from the design
+  std::uint64_t seed = 1;       // design and stochastic algorithms
+  int jobs = 1;                 // threads over the starts
+  double penalty_weight = 100;  // merit penalty per unit of scaled violation
+};
+
+struct ProblemValue {
+  double objective = 0;
+  std::vector<double> constraints;  // g <= 0 when satisfied
+  bool diverged = false;
+  std::vector<double> extras;  // anything the caller wants kept per evaluation (metrics)
+};
+
+struct SearchProblem {
+  int constraint_count = 0;
+  // Called concurrently from several threads when jobs > 1.
+  std::function<ProblemValue(std::span<const double> x)> evaluate;
+};
+
+struct EvaluationRecord {
+  int start = 0;
+  long index = 0;  // within its start
+  std::vector<double> x;
+  ProblemValue value;
+  bool feasible = true;
+  double merit = 0;
+};
+
+struct StartOutcome {
+  int start = 0;
+  std::vector<double> x0;
+  int nlopt_code = 0;
+  std::string message;  // the NLopt return code in words
+  long evaluations = 0;
+};
+
+struct SearchResult {
+  std::vector<double> best_x;
+  EvaluationRecord best;
+  std::vector<StartOutcome> starts;
+  std::vector<EvaluationRecord> history;  // ordered by (start, index)
+  bool native_constraints = false;
+  bool interrupted = false;
+};
+
+// Whether `name` is an NLopt algorithm this wrapper can run (derivative-free).
+bool IsSupportedAlgorithm(const std::string& name);
+bool SupportsInequalityConstraints(const std::string& name);
+bool NeedsLocalOptimizer(const std::string& name);
+std::string NloptResultMessage(int code);
+
+// Throws std::invalid_argument for a bad algorithm or variable; rethrows the
+// first exception thrown by problem.evaluate after stopping the search.
+// on_evaluation is called after every evaluation (from worker threads).
+SearchResult Search(const SearchProblem& problem, const std::vector<SearchVariable>& variables,
+                    const SearchSettings& settings, const std::atomic<bool>* interrupted = nullptr,
+                    const std::function<void(const EvaluationRecord&)>& on_evaluation = {});
+
+// Seeded Latin hypercube of `count` points in [0, 1]^dim (cell centres jittered).
+std::vector<std::vector<double>> LatinHypercube(int count, int dim, std::uint64_t seed);
+
+}  // namespace afcis
