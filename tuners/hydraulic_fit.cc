@@ -532,6 +532,9 @@ HydraulicFitResult FitHydraulics(const HydraulicFitProblem& p) {
   options.minimizer_type = ceres::TRUST_REGION;
   options.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
   options.linear_solver_type = ceres::DENSE_QR;
+  // The default radius (1e4) lets the first step leave the basin of a closed-loop
+  // (vehicle-mode) fit from 50 % off; 1 is about one e-fold in each ln p.
+  options.initial_trust_region_radius = 1.0;
   options.max_num_iterations = p.max_iterations;
   options.function_tolerance = 1e-12;
   options.parameter_tolerance = 1e-12;

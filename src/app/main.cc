@@ -114,6 +114,7 @@ int main(int argc, char** argv) {
       "afcis - active force control with input shaping on a hydraulic quarter car.\n"
       "Study files are TOML (see README.md); every number is SI unless its key says otherwise."};
   app.require_subcommand(1);
+  app.fallthrough();  // --quiet anywhere on the line
   Options o;
   app.add_flag("-q,--quiet", o.quiet, "Print nothing but errors");
 

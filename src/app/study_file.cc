@@ -404,10 +404,32 @@ void ApplyOverride(toml::table& document, std::string_view key_equals_value) {
   const std::string key(Trim(key_equals_value.substr(0, eq)));
   const std::string raw(Trim(key_equals_value.substr(eq + 1)));
   const KeySpec* spec = FindKey(key);
-  if (spec == nullptr)
-    throw StudyError(std::string(kOverridePrefix) + key +
-                     ": no such key; see `afcis validate` for the keys");
   const std::string label = std::string(kOverridePrefix) + key + "=" + raw;
+  if (spec == nullptr) {
+    // Keys of the deferred sections ("tune.max_evals", "objective.weights.vdv")
+    // go in as they are; the layer that reads the section validates them.
+    const std::size_t dot = key.find('.');
+    const std::string section = key.substr(0, dot);
+    if (dot == std::string::npos ||
+        std::find(kDeferredSections.begin(), kDeferredSections.end(), section) ==
+            kDeferredSections.end())
+      throw StudyError(std::string(kOverridePrefix) + key +
+                       ": no such key; see `afcis validate` for the keys");
+    std::optional<toml::table> parsed;
+    for (const std::string& literal : {raw, Quote(raw)}) {
+      try {
+        parsed = toml::parse(std::string_view("v = " + literal), std::string_view(label));
+        break;
+      } catch (const toml::parse_error&) {
+      }
+    }
+    toml::table* table = &document;
+    std::string_view rest = std::string_view(key);
+    for (std::size_t next; (next = rest.find('.')) != std::string_view::npos; rest = rest.substr(next + 1))
+      table = &ChildTable(*table, rest.substr(0, next), label);
+    InsertMoved(*table, rest, *parsed->get("v"));
+    return;
+  }
 
   // The value as a TOML value, else as bare text; parsed with the override as
   // its source so that messages about it name the override.

@@ -1,0 +1,78 @@
+// The composite objective: normalisation by the passive car, aggregation over
+// scenarios, constraint values, and a diverged candidate as a stated penalty.
+#include "objectives/composite_objective.h"
+
+#include <gtest/gtest.h>
+
+#include "objectives/simulate_metrics.h"
+
+namespace afcis {
+namespace {
+
+ObjectiveSpec RmsAndDeflection() {
+  ObjectiveSpec spec;
+  spec.terms = {{*FindMetric("rms_body_acc"), 1.0}, {*FindMetric("mode_psd_db"), 0.5}};
+  spec.constraints = {{*FindMetric("max_susp_defl"), 0.06}};
+  spec.divergence_penalty = 250.0;
+  return spec;
+}
+
+TEST(CompositeObjective, ThePassiveCarScoresTheSumOfTheWeights) {
+  SimulationConfig c;
+  const CompositeObjective obj(RmsAndDeflection(), {{"nominal", c}}, PsdOptions{});
+  SimulationConfig passive = c;
+  passive.controller.type = ControllerType::kPassive;
+  const Evaluation e = obj.Evaluate({passive});
+  EXPECT_NEAR(e.objective, 1.5, 1e-12);
+  EXPECT_NEAR(e.constraints[0], (obj.passive()[0].metrics.max_susp_defl - 0.06) / 0.06, 1e-12);
+  EXPECT_TRUE(e.feasible);
+}
+
+TEST(CompositeObjective, NormalisesByThePassiveCarOfEachScenario) {
+  SimulationConfig c;
+  SimulationConfig heavy = c;
+  heavy.vehicle.sprung_mass *= 1.2;
+  ObjectiveSpec spec;
+  spec.terms = {{*FindMetric("rms_body_acc"), 1.0}};
+  const CompositeObjective mean(spec, {{"nominal", c}, {"payload", heavy}}, PsdOptions{});
+  const Evaluation e = mean.Evaluate({c, heavy});
+  const double j0 = e.scenarios[0].metrics.rms_body_acc / mean.passive()[0].metrics.rms_body_acc;
+  const double j1 = e.scenarios[1].metrics.rms_body_acc / mean.passive()[1].metrics.rms_body_acc;
+  EXPECT_NE(mean.passive()[0].metrics.rms_body_acc, mean.passive()[1].metrics.rms_body_acc);
+  EXPECT_NEAR(e.objective, 0.5 * (j0 + j1), 1e-12);
+  spec.aggregate = Aggregate::kMax;
+  const CompositeObjective worst(spec, {{"nominal", c}, {"payload", heavy}}, PsdOptions{});
+  EXPECT_NEAR(worst.Evaluate({c, heavy}).objective, std::max(j0, j1), 1e-12);
+  spec.normalise = false;
+  const CompositeObjective raw(spec, {{"nominal", c}}, PsdOptions{});
+  EXPECT_NEAR(raw.Evaluate({c}).objective, e.scenarios[0].metrics.rms_body_acc, 1e-12);
+}
+
+TEST(CompositeObjective, ConstraintIsTheWorstScenario) {
+  SimulationConfig c;
+  SimulationConfig high = c;
+  high.road.bump.height = 0.08;
+  const CompositeObjective obj(RmsAndDeflection(), {{"5 cm", c}, {"8 cm", high}}, PsdOptions{});
+  const Evaluation e = obj.Evaluate({c, high});
+  const double worst = std::max(e.scenarios[0].metrics.max_susp_defl, e.scenarios[1].metrics.max_susp_defl);
+  EXPECT_NEAR(e.constraints[0], (worst - 0.06) / 0.06, 1e-12);
+  EXPECT_EQ(e.feasible, worst <= 0.06);
+}
+
+TEST(CompositeObjective, DivergedCandidateIsAStatedPenaltyNotANan) {
+  SimulationConfig c;
+  const CompositeObjective obj(RmsAndDeflection(), {{"nominal", c}}, PsdOptions{});
+  SimulationConfig wild = c;
+  wild.controller.force_gain = 1.0;
+  wild.controller.mass_estimate = 5000;
+  wild.simulation.substeps = 1;
+  wild.actuator.valve_time_constant = 1e-5;
+  const Evaluation e = obj.Evaluate({wild});
+  EXPECT_EQ(e.diverged_scenarios, 1);
+  EXPECT_EQ(e.objective, 250.0);
+  EXPECT_EQ(e.constraints[0], 1.0);
+  EXPECT_FALSE(e.feasible);
+}
+
+}  // namespace
+}  // namespace afcis
