@@ -5,6 +5,7 @@
 
 #include "app/atomic_file.h"
 #include "app/gnuplot.h"
+#include "app/paper_reproduction.h"
 #include "app/progress.h"
 #include "app/report_table.h"
 #include "app/section_reader.h"
@@ -174,6 +175,8 @@ nlohmann::json RunCompare(const Study& study, const RunContext& ctx, Catalog& ca
                          {"variants", list},
                          {"metric_units", MetricUnitsJson()}};
   WriteFileAtomically(dir / "report.md", ReportMarkdown(study, variants, baseline, mode_hz));
+  if (study.document.contains("reproduction"))
+    summary["reproduction"] = RunReproduction(study, ctx, summary);
   return summary;
 }
 

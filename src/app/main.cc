@@ -37,6 +37,7 @@ struct Options {
   bool resume = false;
   std::uint64_t seed = 0;
   std::string list_study;
+  std::string command_line;
   std::vector<std::string> overrides;
   bool quiet = false;
   afcis::TraceNoise noise;
@@ -78,6 +79,7 @@ int Run(const Options& o, bool seed_given) {
   run.resume = o.resume;
   if (seed_given) run.seed = o.seed;
   run.quiet = o.quiet;
+  run.command_line = o.command_line;
   // Ctrl-C: finish the evaluation in progress, keep the best so far, mark the run.
   std::signal(SIGINT, OnInterrupt);
   const afcis::RunSummary r = afcis::RunStudy(study, run, &g_interrupted);
@@ -144,6 +146,8 @@ int main(int argc, char** argv) {
       app.add_subcommand("validate", "Parse and check a study; print the resolved configuration");
   AddStudyOptions(validate, o);
 
+  o.command_line = "afcis";
+  for (int i = 1; i < argc; ++i) o.command_line += std::string(" ") + argv[i];
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -97,6 +97,7 @@ RunSummary RunStudy(const Study& study, const RunOptions& options,
   ctx.seed = options.seed;
   ctx.quiet = options.quiet;
   ctx.interrupted = interrupted;
+  ctx.command_line = options.command_line;
 
   const std::uint64_t seed = EffectiveSeed(study, options);
   Catalog catalog(options.results_root / "catalog.sqlite");

@@ -21,6 +21,7 @@ struct RunOptions {
   bool resume = false;
   std::optional<std::uint64_t> seed;
   bool quiet = false;
+  std::string command_line;  // as typed, for reports
 };
 
 struct RunSummary {

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <optional>
+#include <string>
 
 namespace afcis {
 
@@ -15,6 +16,7 @@ struct RunContext {
   std::optional<std::uint64_t> seed;  // --seed: replaces the study's own seed
   bool quiet = false;              // --quiet: no progress, no log lines
   const std::atomic<bool>* interrupted = nullptr;  // set by SIGINT; poll, then stop cleanly
+  std::string command_line;        // as typed, for reports
 
   bool Interrupted() const { return interrupted && interrupted->load(std::memory_order_relaxed); }
 };

@@ -39,8 +39,8 @@ inline constexpr std::array<std::string_view, 8> kStudySections{
 // Sections read by the layers that run compare, tune, sweep and fit studies:
 // accepted here and kept, uninterpreted, in Study::document. Any other
 // top-level name is an error.
-inline constexpr std::array<std::string_view, 7> kDeferredSections{
-    "variants", "compare", "objective", "constraints", "tune", "sweep", "fit"};
+inline constexpr std::array<std::string_view, 8> kDeferredSections{
+    "variants", "compare", "reproduction", "objective", "constraints", "tune", "sweep", "fit"};
 
 struct Study {
   StudyMeta meta;
