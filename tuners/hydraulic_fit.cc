@@ -532,8 +532,9 @@ HydraulicFitResult FitHydraulics(const HydraulicFitProblem& p) {
   options.minimizer_type = ceres::TRUST_REGION;
   options.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
   options.linear_solver_type = ceres::DENSE_QR;
-  // The default radius (1e4) lets the first step leave the basin of a closed-loop
-  // (vehicle-mode) fit from 50 % off; 1 is about one e-fold in each ln p.
+  // For Levenberg-Marquardt the radius is the inverse of the initial damping:
+  // Ceres' default 1e4 (almost a Gauss-Newton step) sends a closed-loop
+  // (vehicle-mode) fit from 50 % off into a wrong basin; 1 damps the first steps.
   options.initial_trust_region_radius = 1.0;
   options.max_num_iterations = p.max_iterations;
   options.function_tolerance = 1e-12;
@@ -553,7 +554,7 @@ HydraulicFitResult FitHydraulics(const HydraulicFitProblem& p) {
   result.message = summary.message;
   result.converged = summary.termination_type == ceres::CONVERGENCE;
   result.interrupted = callback.interrupted;
-  result.iterations = summary.iterations.empty() ? 0 : static_cast<int>(summary.iterations.size()) - 1;
+  result.iterations = summary.num_successful_steps + summary.num_unsuccessful_steps;
   result.successful_steps = summary.num_successful_steps;
   result.unsuccessful_steps = summary.num_unsuccessful_steps;
   result.residual_evaluations = summary.num_residual_evaluations;

@@ -160,7 +160,7 @@ struct HydraulicFitResult {
   std::string brief_report, full_report, termination, message;
   bool converged = false;    // Ceres CONVERGENCE
   bool interrupted = false;  // stopped by problem.stop
-  int iterations = 0;        // iterations after iteration 0
+  int iterations = 0;        // as Ceres counts them (BriefReport): iteration 0 included
   int successful_steps = 0, unsuccessful_steps = 0;
   int residual_evaluations = 0, jacobian_evaluations = 0;
   double initial_cost = 0.0, final_cost = 0.0;

@@ -425,13 +425,17 @@ std::string PlotScript(const std::string& title, const std::vector<Panel>& panel
      << "set datafile separator ','\n"
      << "set datafile missing 'NaN'\n"
      << "set key top right\nset grid\nset xlabel 'time (s)'\n"
+     << "set y2tics\nset y2label 'fitted - measured'\nset ytics nomirror\n"
      << "set multiplot layout " << panels.size() << ",1 title " << GnuplotQuote(title) << "\n";
   for (const Panel& p : panels) {
     gp << "set title " << GnuplotQuote(p.title) << "\nset ylabel " << GnuplotQuote(p.signal)
        << "\nplot " << GnuplotQuote(p.csv) << " using 'time_s':'" << p.signal
        << "_measured' with lines lc rgb '#888888' lw 1 title 'measured', \\\n     "
        << GnuplotQuote(p.csv) << " using 'time_s':'" << p.signal
-       << "_fitted' with lines lc rgb '#cc0000' lw 1.5 title 'fitted'\n";
+       << "_fitted' with lines lc rgb '#cc0000' lw 1.5 title 'fitted', \\\n     "
+       << GnuplotQuote(p.csv) << " using 'time_s':(column('" << p.signal << "_fitted') - column('"
+       << p.signal << "_measured')) axes x1y2 with lines lc rgb '#3366cc' lw 0.5 "
+       << "title 'fitted - measured (right axis)'\n";
   }
   gp << "unset multiplot\n";
   return gp.str();
@@ -690,8 +694,8 @@ nlohmann::json RunFit(const Study& study, const RunContext& ctx) {
     std::string line = "fit: " + result.termination + " after " + std::to_string(result.iterations) +
                        " iterations, " + Sig(result.solve_time_s, 3) + " s:";
     for (const FittedParameter& p : result.parameters)
-      line += " " + std::string(HydraulicParameterName(p.parameter)) + " = " + Sig(p.value, 6) +
-              " +- " + Sig(p.sigma, 2) + ";";
+      line.append(" ").append(HydraulicParameterName(p.parameter)).append(" = ")
+          .append(Sig(p.value, 6)).append(" +- ").append(Sig(p.sigma, 2)).append(";");
     std::fprintf(stderr, "%s\n", line.c_str());
     for (const std::string& w : warnings) std::fprintf(stderr, "fit: warning: %s\n", w.c_str());
   }
