@@ -343,56 +343,57 @@ void Uncertainty(const HydraulicFitProblem& p, ceres::Problem& problem, double* 
   options.num_threads = std::max(1, p.num_threads);
   const std::vector<std::pair<const double*, const double*>> blocks{{theta, theta}};
   std::vector<bool> identifiable(n, true);
-  bool computed = false;
-  {
-    ceres::Covariance covariance(options);
-    computed = covariance.Compute(blocks, &problem);
-    if (computed) {
-      Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> c(n, n);
-      covariance.GetCovarianceBlock(theta, theta, c.data());
-      result.covariance = s2 * c;
+
+  // Ceres' own rank test on J (columns d r / d ln p), done first so that a
+  // rank-deficient problem goes straight to the pseudo-inverse; the right
+  // singular vectors of the failing singular values name the parameters.
+  const Eigen::MatrixXd j = DenseJacobian(problem, n);
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(j, Eigen::ComputeThinV);
+  const Eigen::VectorXd sv = svd.singularValues();
+  const double threshold = std::sqrt(kMinReciprocalCondition) * sv(0);
+  auto name_null_space = [&](int i) {
+    const Eigen::VectorXd v = svd.matrixV().col(i);
+    std::vector<std::string> names;
+    std::string direction;
+    double sign = 0.0;  // the first term positive
+    for (int q = 0; q < n; ++q) {
+      if (std::abs(v(q)) < 0.1) continue;
+      identifiable[q] = false;
+      names.push_back(HydraulicParameterName(p.fitted[q]));
+      if (sign == 0.0) sign = v(q) < 0 ? -1.0 : 1.0;
+      const double c = sign * v(q);
+      if (!direction.empty()) direction += c < 0 ? " - " : " + ";
+      direction += Number(std::abs(c)) + " ln(" + names.back() + ")";
     }
-  }
-  if (!computed) {
+    std::string list;
+    for (std::size_t q = 0; q < names.size(); ++q)
+      list += (q == 0 ? "" : q + 1 == names.size() ? " and " : ", ") + names[q];
+    result.warnings.push_back(
+        (names.size() > 1 ? "parameters " + list + " are not separately identifiable"
+                          : "parameter " + list + " is not identifiable") +
+        ": the covariance is rank deficient (singular value ratio " + Number(sv(i) / sv(0)) +
+        " < 1e-7); moving along " + direction + " leaves every residual unchanged" +
+        (names.size() > 1 ? ", so fit one of them and hold the other at its study value" : ""));
+  };
+  for (int i = 0; i < n; ++i)
+    if (sv(i) < threshold) name_null_space(i);
+  result.rank_deficient = std::find(identifiable.begin(), identifiable.end(), false) !=
+                          identifiable.end();
+  auto compute = [&]() {
+    ceres::Covariance covariance(options);
+    if (!covariance.Compute(blocks, &problem)) return false;
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> c(n, n);
+    covariance.GetCovarianceBlock(theta, theta, c.data());
+    result.covariance = s2 * c;
+    return true;
+  };
+  if (result.rank_deficient) options.null_space_rank = -1;  // pseudo-inverse: the identifiable part
+  bool computed = compute();
+  if (!computed && !result.rank_deficient) {  // Ceres' test failed where ours passed: borderline
     result.rank_deficient = true;
-    // Which parameters span the null space: the right singular vectors of J
-    // (columns d r / d ln p) whose singular values fail Ceres' rank test.
-    const Eigen::MatrixXd j = DenseJacobian(problem, n);
-    Eigen::JacobiSVD<Eigen::MatrixXd> svd(j, Eigen::ComputeThinV);
-    const Eigen::VectorXd sv = svd.singularValues();
-    const double threshold = std::sqrt(kMinReciprocalCondition) * sv(0);
-    for (int i = 0; i < n; ++i) {
-      if (sv(i) >= threshold) continue;
-      const Eigen::VectorXd v = svd.matrixV().col(i);
-      std::vector<std::string> names;
-      std::string direction;
-      double sign = 0.0;  // the first term positive
-      for (int q = 0; q < n; ++q) {
-        if (std::abs(v(q)) < 0.1) continue;
-        identifiable[q] = false;
-        names.push_back(HydraulicParameterName(p.fitted[q]));
-        if (sign == 0.0) sign = v(q) < 0 ? -1.0 : 1.0;
-        const double c = sign * v(q);
-        if (!direction.empty()) direction += c < 0 ? " - " : " + ";
-        direction += Number(std::abs(c)) + " ln(" + names.back() + ")";
-      }
-      std::string list;
-      for (std::size_t q = 0; q < names.size(); ++q)
-        list += (q == 0 ? "" : q + 1 == names.size() ? " and " : ", ") + names[q];
-      result.warnings.push_back(
-          "parameters " + list + " are not separately identifiable: the covariance is rank " +
-          "deficient (singular value ratio " + Number(sv(i) / sv(0)) + " < 1e-7); moving along " +
-          direction + " leaves every residual unchanged, so fit only one of them and hold the " +
-          "other at its study value");
-    }
-    options.null_space_rank = -1;  // pseudo-inverse: the identifiable part
-    ceres::Covariance covariance(options);
-    if (covariance.Compute(blocks, &problem)) {
-      Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> c(n, n);
-      covariance.GetCovarianceBlock(theta, theta, c.data());
-      result.covariance = s2 * c;
-      computed = true;
-    }
+    name_null_space(n - 1);
+    options.null_space_rank = -1;
+    computed = compute();
   }
   result.covariance_ok = computed && !result.rank_deficient;
   for (int a = 0; a < n; ++a)
@@ -414,10 +415,14 @@ void Uncertainty(const HydraulicFitProblem& p, ceres::Problem& problem, double* 
     for (int b = a + 1; b < n; ++b) {
       const double c = result.correlation(a, b);
       if (std::abs(c) > kCorrelationWarning)
-        result.warnings.push_back(std::string("parameters ") + HydraulicParameterName(p.fitted[a]) +
-                                  " and " + HydraulicParameterName(p.fitted[b]) +
-                                  " are not separately identifiable from these traces: " +
-                                  "correlation " + Number(c) + " (|corr| > 0.99)");
+        result.warnings.push_back(
+            std::string("parameters ") + HydraulicParameterName(p.fitted[a]) + " and " +
+            HydraulicParameterName(p.fitted[b]) + " are not separately identifiable from these " +
+            "traces: correlation " + Number(c) + " (|corr| > 0.99); the traces determine " +
+            "mainly one combination of them, each alone only to 1-sigma " +
+            Number(100 * result.parameters[a].relative_sigma) + " % and " +
+            Number(100 * result.parameters[b].relative_sigma) + " %, and only as far as the " +
+            "model is exact");
     }
 }
 

@@ -3,6 +3,7 @@
 #include <sqlite3.h>
 
 #include <chrono>
+#include <limits>
 #include <ctime>
 #include <memory>
 #include <stdexcept>
@@ -192,13 +193,38 @@ std::vector<EvaluationRow> Catalog::Evaluations(long run) {
     r.idx = static_cast<long>(sqlite3_column_int64(s.get(), 0));
     r.start = sqlite3_column_int(s.get(), 1);
     r.parameters = Text(s.get(), 2);
-    r.objective = sqlite3_column_double(s.get(), 3);
+    r.objective = sqlite3_column_type(s.get(), 3) == SQLITE_NULL
+                      ? std::numeric_limits<double>::quiet_NaN()
+                      : sqlite3_column_double(s.get(), 3);
     r.feasible = sqlite3_column_int(s.get(), 4) != 0;
     r.diverged = sqlite3_column_int(s.get(), 5) != 0;
     r.metrics = Text(s.get(), 6);
     out.push_back(std::move(r));
   }
   return out;
+}
+
+std::vector<long> Catalog::PointIndices(long run) {
+  std::lock_guard lock(mutex_);
+  Statement s = Prepare(db_, "SELECT idx FROM evaluations WHERE run = ? AND start = 0 ORDER BY idx");
+  sqlite3_bind_int64(s.get(), 1, run);
+  std::vector<long> out;
+  while (sqlite3_step(s.get()) == SQLITE_ROW) out.push_back(static_cast<long>(sqlite3_column_int64(s.get(), 0)));
+  return out;
+}
+
+std::optional<RunRow> Catalog::FindResumable(const std::string& study, const std::string& hash) {
+  const std::vector<RunRow> runs = ListRuns(study);
+  for (auto r = runs.rbegin(); r != runs.rend(); ++r)
+    if (r->study_hash == hash && r->status != "finished") return *r;
+  return std::nullopt;
+}
+
+void Catalog::ReopenRun(long run) {
+  std::lock_guard lock(mutex_);
+  Statement s = Prepare(db_, "UPDATE runs SET ended = NULL, status = 'running' WHERE id = ?");
+  sqlite3_bind_int64(s.get(), 1, run);
+  if (sqlite3_step(s.get()) != SQLITE_DONE) Fail(db_, "reopen run");
 }
 
 std::string Catalog::IntegrityCheck() {

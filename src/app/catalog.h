@@ -36,7 +36,7 @@ struct EvaluationRow {
   long idx = 0;
   int start = 0;
   std::string parameters;  // JSON object
-  double objective = 0;
+  double objective = 0;  // NaN is stored as NULL and read back as NaN
   bool feasible = true;
   bool diverged = false;
   std::string metrics;  // JSON object
@@ -57,6 +57,12 @@ class Catalog {
   void AddEvaluations(long run, const std::vector<EvaluationRow>& rows);
   std::vector<RunRow> ListRuns(const std::optional<std::string>& study = std::nullopt);
   std::vector<EvaluationRow> Evaluations(long run);
+  // (start, idx) pairs already stored for a run: what --resume skips.
+  std::vector<long> PointIndices(long run);
+  // The latest unfinished run of this study and hash (status running,
+  // interrupted or failed), for --resume.
+  std::optional<RunRow> FindResumable(const std::string& study, const std::string& study_hash);
+  void ReopenRun(long run);
   std::string IntegrityCheck();  // "ok" when intact
 
  private:

@@ -414,6 +414,7 @@ std::string PlotDataCsv(const ReferenceTrace& trace, const TraceFit& fit) {
 
 struct Panel {
   std::string csv, title, signal;
+  bool residual = true;  // draw fitted - measured (not when it is zero throughout)
 };
 
 std::string PlotScript(const std::string& title, const std::vector<Panel>& panels) {
@@ -432,10 +433,12 @@ std::string PlotScript(const std::string& title, const std::vector<Panel>& panel
        << "\nplot " << GnuplotQuote(p.csv) << " using 'time_s':'" << p.signal
        << "_measured' with lines lc rgb '#888888' lw 1 title 'measured', \\\n     "
        << GnuplotQuote(p.csv) << " using 'time_s':'" << p.signal
-       << "_fitted' with lines lc rgb '#cc0000' lw 1.5 title 'fitted', \\\n     "
-       << GnuplotQuote(p.csv) << " using 'time_s':(column('" << p.signal << "_fitted') - column('"
-       << p.signal << "_measured')) axes x1y2 with lines lc rgb '#3366cc' lw 0.5 "
-       << "title 'fitted - measured (right axis)'\n";
+       << "_fitted' with lines lc rgb '#cc0000' lw 1.5 title 'fitted'";
+    if (p.residual)
+      gp << ", \\\n     " << GnuplotQuote(p.csv) << " using 'time_s':(column('" << p.signal
+         << "_fitted') - column('" << p.signal << "_measured')) axes x1y2 with lines lc rgb "
+         << "'#3366cc' lw 0.5 title 'fitted - measured (right axis)'";
+    gp << "\n";
   }
   gp << "unset multiplot\n";
   return gp.str();
@@ -579,9 +582,12 @@ nlohmann::json RunFit(const Study& study, const RunContext& ctx) {
     for (std::size_t i = 0; i < traces.size(); ++i) {
       const std::string csv = std::string(set) + "_trace_" + std::to_string(i) + ".csv";
       WriteFileAtomically(ctx.run_dir / csv, PlotDataCsv(traces[i], fits[i]));
-      for (const MeasuredSignal& s : traces[i].signals)
+      for (std::size_t s = 0; s < traces[i].signals.size(); ++s) {
+        const SignalFit& f = fits[i].signals[s];
         panels.push_back({csv, std::string(set) + ": " + traces[i].label,
-                          std::string(TraceColumnName(s.column))});
+                          std::string(TraceColumnName(f.column)),
+                          !fits[i].diverged && f.rms_error > 0.0});
+      }
     }
   };
   plot_data("fit", problem.traces, result.fit_traces);

@@ -12,6 +12,7 @@
 #include "app/simulate_command.h"
 #include "app/study_error.h"
 #include "app/summary_json.h"
+#include "app/sweep_command.h"
 #include "app/tune_command.h"
 
 namespace afcis {
@@ -77,19 +78,40 @@ std::string StudyHash(const Study& study) {
 
 RunSummary RunStudy(const Study& study, const RunOptions& options,
                     const std::atomic<bool>* interrupted) {
-  if (options.resume)
-    throw StudyError("--resume: only sweep studies resume, and sweeps are not in this version");
   const std::string hash = StudyHash(study);
+  const std::uint64_t seed = EffectiveSeed(study, options);
+  const fs::path catalog_file = options.results_root / "catalog.sqlite";
+  Catalog catalog(catalog_file);
   RunSummary summary;
-  summary.run_id = CompactUtc() + "-" + hash.substr(0, 8);
-  fs::path dir = options.out.empty() ? options.results_root / study.meta.name / summary.run_id
-                                     : options.out;
-  for (int n = 2; options.out.empty() && fs::exists(dir); ++n)
-    dir = options.results_root / study.meta.name / (summary.run_id + "-" + std::to_string(n));
-  if (options.out.empty()) summary.run_id = dir.filename().string();
+  long run = 0;
+  std::string started = UtcNow();
+  fs::path dir;
+  if (options.resume) {
+    if (study.meta.kind != StudyKind::kSweep)
+      throw StudyError("--resume: only sweep studies resume; " + study.source.string() + " is kind = \"" +
+                       KindName(study.meta.kind) + "\"");
+    const std::optional<RunRow> previous = catalog.FindResumable(study.meta.name, hash);
+    if (!previous)
+      throw StudyError("--resume: " + catalog_file.string() + " has no unfinished run of study \"" +
+                       study.meta.name + "\" with this configuration (hash " + hash + ")");
+    run = previous->id;
+    summary.run_id = previous->run_id;
+    dir = previous->run_dir;
+    started = previous->started;
+    catalog.ReopenRun(run);
+  } else {
+    summary.run_id = CompactUtc() + "-" + hash.substr(0, 8);
+    dir = options.out.empty() ? options.results_root / study.meta.name / summary.run_id : options.out;
+    for (int n = 2; options.out.empty() && fs::exists(dir); ++n)
+      dir = options.results_root / study.meta.name / (summary.run_id + "-" + std::to_string(n));
+    if (options.out.empty()) summary.run_id = dir.filename().string();
+  }
   summary.run_dir = dir;
   PrepareOutputDirectory(dir);
   WriteFileAtomically(dir / "study.toml", ResolvedStudyToml(study));
+  if (!options.resume)
+    run = catalog.BeginRun({0, summary.run_id, study.meta.name, KindName(study.meta.kind), hash, seed,
+                            started, "", "", fs::absolute(dir).string(), 0});
 
   RunContext ctx;
   ctx.run_dir = dir;
@@ -98,12 +120,9 @@ RunSummary RunStudy(const Study& study, const RunOptions& options,
   ctx.quiet = options.quiet;
   ctx.interrupted = interrupted;
   ctx.command_line = options.command_line;
+  ctx.resume = options.resume;
+  ctx.chunk_runner = options.chunk_runner;
 
-  const std::uint64_t seed = EffectiveSeed(study, options);
-  Catalog catalog(options.results_root / "catalog.sqlite");
-  const std::string started = UtcNow();
-  const long run = catalog.BeginRun({0, summary.run_id, study.meta.name, KindName(study.meta.kind),
-                                     hash, seed, started, "", "", fs::absolute(dir).string(), 0});
   const auto t0 = std::chrono::steady_clock::now();
   nlohmann::json result;
   try {
@@ -112,9 +131,7 @@ RunSummary RunStudy(const Study& study, const RunOptions& options,
       case StudyKind::kCompare: result = RunCompare(study, ctx, catalog, run); break;
       case StudyKind::kTune: result = RunTune(study, ctx, catalog, run); break;
       case StudyKind::kFit: result = RunFit(study, ctx); break;
-      case StudyKind::kSweep:
-        throw StudyError(study.source.string() +
-                         ": study.kind = \"sweep\": sweeps are not in this version of afcis");
+      case StudyKind::kSweep: result = RunSweep(study, ctx, catalog, run); break;
     }
   } catch (...) {
     catalog.FinishRun(run, "failed");

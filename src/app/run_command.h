@@ -10,6 +10,7 @@
 #include <optional>
 #include <string>
 
+#include "app/run_context.h"
 #include "app/study_file.h"
 
 namespace afcis {
@@ -22,6 +23,7 @@ struct RunOptions {
   std::optional<std::uint64_t> seed;
   bool quiet = false;
   std::string command_line;  // as typed, for reports
+  ChunkRunner chunk_runner;  // sweeps across MPI ranks; unset: threads
 };
 
 struct RunSummary {

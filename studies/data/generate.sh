@@ -21,7 +21,7 @@ gen() {
   echo "studies/data/$2"
 }
 
-gen gen_iso_d.toml iso_d.csv                  # noise-free: actuator-mode fits, tests
-gen gen_iso_d.toml iso_d_noise1.csv 0.01 7    # 1 % noise: fitted
+gen gen_iso_b.toml iso_b.csv                  # noise-free: for actuator-mode fits
+gen gen_iso_b.toml iso_b_noise1.csv 0.01 7    # 1 % noise: fitted
 gen gen_bump.toml  bump_noise1.csv  0.01 8    # 1 % noise: fitted jointly
 gen gen_sine.toml  sine_noise1.csv  0.01 9    # 1 % noise: holdout

@@ -1,0 +1,252 @@
+#include "app/sweep_command.h"
+
+#include <algorithm>
+#include <cmath>
+#include <mutex>
+#include <set>
+#include <sstream>
+
+#include "app/atomic_file.h"
+#include "app/gnuplot.h"
+#include "app/progress.h"
+#include "app/report_table.h"
+#include "app/study_error.h"
+#include "app/study_keys.h"
+#include "app/summary_json.h"
+#include "objectives/simulate_metrics.h"
+#include "tuners/parallel_for.h"
+
+namespace afcis {
+namespace {
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+
+void RunLocally(const RunContext& ctx, const std::vector<std::vector<long>>& chunks,
+                const std::function<std::vector<EvaluationRow>(const std::vector<long>&)>& compute,
+                const std::function<void(std::vector<EvaluationRow>)>& store) {
+  std::mutex mutex;
+  ParallelFor(static_cast<long>(chunks.size()), ctx.jobs, [&](long c) {
+    if (ctx.Interrupted()) return;
+    std::vector<EvaluationRow> rows = compute(chunks[c]);
+    std::lock_guard lock(mutex);
+    store(std::move(rows));
+  });
+}
+
+std::string Csv(double v) {
+  if (std::isnan(v)) return "";
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+// The quantity the summary ranks and the plots colour: the objective if one is
+// configured, else the first recorded metric.
+std::string RankedName(const SweepSpec& spec) {
+  return spec.objective ? "objective" : std::string(spec.metrics.front().name);
+}
+
+double Ranked(const SweepSpec& spec, const EvaluationRow& row) {
+  if (spec.objective) return row.objective;
+  const json m = json::parse(row.metrics);
+  return m.value(std::string(spec.metrics.front().name), std::nan(""));
+}
+
+void PlotSweep(const fs::path& dir, const Study& study, const SweepSpec& spec) {
+  std::vector<int> numeric, categorical;  // points.csv columns (1-based) of the variables
+  for (std::size_t i = 0; i < spec.variables.size(); ++i)
+    (spec.variables[i].choices.empty() ? numeric : categorical).push_back(static_cast<int>(i) + 2);
+  const int z = static_cast<int>(spec.variables.size()) + 2 +
+                (spec.objective ? static_cast<int>(spec.metrics.size()) : 0);
+  const std::string zname = RankedName(spec);
+  std::ostringstream gp;
+  gp << "# Sweep plot: redraw with `gnuplot sweep.gp`\n"
+     << "set terminal pngcairo size 1200,800 font ',10' noenhanced\nset output 'sweep.png'\n"
+     << "set datafile separator ','\nset grid\nset key outside right\n"
+     << "set title " << GnuplotQuote(study.meta.name + ": " + zname) << "\n";
+  // One series per value of the first categorical variable (all points if none).
+  std::vector<std::string> groups{""};
+  if (!categorical.empty()) groups = spec.variables[categorical[0] - 2].choices;
+  auto select = [&](const std::string& g, const std::string& expr) {
+    if (g.empty()) return expr;
+    return "(strcol(" + std::to_string(categorical[0]) + ") eq " + GnuplotQuote(g) + " ? " + expr + " : NaN)";
+  };
+  if (numeric.size() == 1) {
+    gp << "set xlabel " << GnuplotQuote(spec.variables[numeric[0] - 2].path) << "\nset ylabel "
+       << GnuplotQuote(zname) << "\nplot ";
+    for (std::size_t g = 0; g < groups.size(); ++g)
+      gp << (g ? ", " : "") << "'points.csv' using " << numeric[0] << ":"
+         << select(groups[g], "column(" + std::to_string(z) + ")") << " with linespoints title "
+         << GnuplotQuote(groups[g].empty() ? zname : groups[g]);
+    gp << "\n";
+  } else if (numeric.size() == 2) {
+    const int rows = static_cast<int>(std::ceil(groups.size() / 2.0));
+    gp << "set multiplot layout " << rows << "," << std::min<std::size_t>(2, groups.size()) << "\n"
+       << "set palette rgbformulae 33,13,10\nset xlabel " << GnuplotQuote(spec.variables[numeric[0] - 2].path)
+       << "\nset ylabel " << GnuplotQuote(spec.variables[numeric[1] - 2].path) << "\nset cblabel "
+       << GnuplotQuote(zname) << "\nunset key\n";
+    for (const std::string& g : groups)
+      gp << "set title " << GnuplotQuote(g.empty() ? zname : g) << "\nplot 'points.csv' using " << numeric[0]
+         << ":" << select(g, "column(" + std::to_string(numeric[1]) + ")") << ":" << z
+         << " with points pt 5 ps 2 palette\n";
+    gp << "unset multiplot\n";
+  } else {
+    // Parallel coordinates over the numeric variables and the ranked quantity.
+    gp << "set style data parallelaxes\nset xtics (";
+    std::vector<int> axes = numeric;
+    axes.push_back(z);
+    for (std::size_t a = 0; a < axes.size(); ++a) {
+      const std::string label = a + 1 == axes.size() ? zname : spec.variables[axes[a] - 2].path;
+      gp << (a ? ", " : "") << GnuplotQuote(label) << " " << a + 1;
+    }
+    gp << ")\n";
+    for (std::size_t a = 0; a < axes.size(); ++a) gp << "set paxis " << a + 1 << " range [*:*]\n";
+    gp << "plot 'points.csv' using ";
+    for (std::size_t a = 0; a < axes.size(); ++a) gp << (a ? ":" : "") << axes[a];
+    gp << " lc rgb '#80204080' title 'points'\n";
+  }
+  WriteFileAtomically(dir / "sweep.gp", gp.str());
+  RunGnuplot(dir, "sweep.gp");
+}
+
+}  // namespace
+
+EvaluationRow EvaluateSweepPoint(const Study& study, const SweepSpec& spec, const std::vector<double>& u,
+                                 long index) {
+  const SimulationConfig config = PointConfig(study.config, spec.variables, u);
+  Metrics metrics;
+  SimulationOutcome outcome;
+  double objective = std::nan("");
+  bool feasible;
+  if (spec.objective) {
+    const CompositeObjective obj(*spec.objective, {{"point", config}}, study.psd);
+    const Evaluation e = obj.Evaluate({config});
+    metrics = e.scenarios[0].metrics;
+    outcome = e.scenarios[0].outcome;
+    objective = e.objective;
+    feasible = e.feasible;
+  } else {
+    const MetricRun run = SimulateMetrics(config, study.psd);
+    metrics = run.metrics;
+    outcome = run.outcome;
+    feasible = !outcome.diverged;
+  }
+  json m = json::object();
+  for (const MetricInfo& info : spec.metrics) m[std::string(info.name)] = metrics.*info.member;
+  if (outcome.diverged) {
+    m["divergence_time_s"] = outcome.divergence_time;
+    m["divergence_reason"] = outcome.reason;
+  }
+  return {index, 0, PointParametersJson(spec.variables, u), objective, feasible, outcome.diverged, m.dump()};
+}
+
+json RunSweep(const Study& study, const RunContext& ctx, Catalog& catalog, long run) {
+  const SweepSpec spec = ReadSweepSpec(study);
+  const std::vector<std::vector<double>> points = DesignPoints(spec.design, spec.variables);
+  const long n = static_cast<long>(points.size());
+  // Refuse bad points before running any (Nyquist, bands): bad input, not a failed run.
+  for (long i = 0; i < n; ++i)
+    if (auto conflict = FindKeyConflict(PointConfig(study.config, spec.variables, points[i]), study.psd))
+      throw StudyError(study.source.string() + ": sweep point " + std::to_string(i) + " " +
+                       PointParametersJson(spec.variables, points[i]) + ": " + conflict->key + " = " +
+                       FormatNumber(conflict->value) + ": " + conflict->requirement);
+
+  const std::vector<long> stored = catalog.PointIndices(run);
+  const std::set<long> done(stored.begin(), stored.end());
+  std::vector<std::vector<long>> chunks;
+  for (long i = 0; i < n; ++i) {
+    if (done.count(i)) continue;
+    if (chunks.empty() || static_cast<long>(chunks.back().size()) == spec.chunk) chunks.emplace_back();
+    chunks.back().push_back(i);
+  }
+  const long missing = n - static_cast<long>(done.size());
+
+  Progress progress("sweep " + study.meta.name, missing, ctx.quiet);
+  long finished = 0;
+  const auto start = std::chrono::steady_clock::now();
+  auto compute = [&](const std::vector<long>& chunk) {
+    std::vector<EvaluationRow> rows;
+    for (long i : chunk) rows.push_back(EvaluateSweepPoint(study, spec, points[i], i));
+    return rows;
+  };
+  auto store = [&](std::vector<EvaluationRow> rows) {
+    catalog.AddEvaluations(run, rows);
+    finished += static_cast<long>(rows.size());
+    progress.Update(finished);
+  };
+  if (ctx.chunk_runner) {
+    ctx.chunk_runner(chunks, compute, store);
+  } else {
+    RunLocally(ctx, chunks, compute, store);
+  }
+  progress.Finish();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  // Everything below reads the catalogue: a resumed run reports all its points.
+  std::vector<EvaluationRow> rows = catalog.Evaluations(run);
+  const fs::path dir = ctx.run_dir;
+  std::ostringstream csv;
+  csv << "point";
+  for (const SweepVariable& v : spec.variables) csv << "," << v.path;
+  for (const MetricInfo& m : spec.metrics) csv << "," << m.name;
+  if (spec.objective) csv << ",objective";
+  csv << ",feasible,diverged\n";
+  long diverged = 0;
+  const EvaluationRow* best = nullptr;
+  const EvaluationRow* worst = nullptr;
+  for (const EvaluationRow& r : rows) {
+    const json p = json::parse(r.parameters), m = json::parse(r.metrics);
+    csv << r.idx;
+    for (const SweepVariable& v : spec.variables) {
+      const json& x = p[v.path];
+      csv << "," << (x.is_string() ? x.get<std::string>() : Csv(x.get<double>()));
+    }
+    for (const MetricInfo& info : spec.metrics) csv << "," << Csv(m.value(std::string(info.name), std::nan("")));
+    if (spec.objective) csv << "," << Csv(r.objective);
+    csv << "," << r.feasible << "," << r.diverged << "\n";
+    diverged += r.diverged;
+    const double q = Ranked(spec, r);
+    if (!r.feasible || std::isnan(q)) continue;
+    if (!best || q < Ranked(spec, *best)) best = &r;
+    if (!worst || q > Ranked(spec, *worst)) worst = &r;
+  }
+  WriteFileAtomically(dir / "points.csv", csv.str());
+  const bool complete = static_cast<long>(rows.size()) == n;
+  if (complete && n > 0) PlotSweep(dir, study, spec);
+
+  auto point_json = [&](const EvaluationRow* r) -> json {
+    if (!r) return nullptr;
+    return {{"point", r->idx}, {"parameters", json::parse(r->parameters)}, {"metrics", json::parse(r->metrics)},
+            {"objective", std::isnan(r->objective) ? json(nullptr) : json(r->objective)}};
+  };
+  const char* method_names[] = {"grid", "lhs", "sobol", "random"};
+  json summary{{"kind", "sweep"},
+               {"method", method_names[static_cast<int>(spec.design.method)]},
+               {"points", n},
+               {"points_stored", static_cast<long>(rows.size())},
+               {"points_this_run", finished},
+               {"diverged_points", diverged},
+               {"complete", complete},
+               {"ranked_by", RankedName(spec)},
+               {"best", point_json(best)},
+               {"worst", point_json(worst)},
+               {"sweep_time_s", seconds},
+               {"points_per_second", seconds > 0 ? finished / seconds : 0.0},
+               {"metric_units", MetricUnitsJson()}};
+
+  std::ostringstream md;
+  md << "# " << study.meta.name << ": sweep\n\n" << study.meta.description << "\n\n"
+     << method_names[static_cast<int>(spec.design.method)] << " design, " << n << " points ("
+     << rows.size() << " stored, " << finished << " computed by this run in " << Sig(seconds, 3) << " s, "
+     << diverged << " diverged)" << (complete ? "" : "; **incomplete**: `afcis run STUDY --resume` finishes it")
+     << ". Ranked by `" << RankedName(spec) << "` (lower is better).\n\n";
+  MarkdownTable t({"", "point", "parameters", RankedName(spec)});
+  for (const auto& [label, r] : {std::pair{"best", best}, std::pair{"worst", worst}})
+    if (r) t.Row({label, std::to_string(r->idx), r->parameters, Sig(Ranked(spec, *r), 6)});
+  md << t.Render() << "\nAll points: `points.csv`.\n\n" << (complete ? "![sweep](sweep.png)\n" : "");
+  WriteFileAtomically(dir / "report.md", md.str());
+  return summary;
+}
+
+}  // namespace afcis

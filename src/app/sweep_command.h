@@ -1,0 +1,24 @@
+// `kind = "sweep"`: every point of the design (sweep_spec.h) simulated with
+// streaming metrics, committed to the catalogue in transactions of `chunk`
+// points as they finish, so that `afcis run STUDY --resume` after a crash, a
+// kill or Ctrl-C computes only the missing points. Point i depends on i alone:
+// points.csv is the same for any --jobs, chunking, order or number of MPI ranks.
+// Writes RUN_DIR/points.csv, sweep.png/.gp, summary.json and report.md.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include "app/catalog.h"
+#include "app/run_context.h"
+#include "app/study_file.h"
+#include "app/sweep_spec.h"
+
+namespace afcis {
+
+// Simulates one point: its catalogue row (idx = point index).
+EvaluationRow EvaluateSweepPoint(const Study& study, const SweepSpec& spec,
+                                 const std::vector<double>& u, long index);
+
+nlohmann::json RunSweep(const Study& study, const RunContext& ctx, Catalog& catalog, long run);
+
+}  // namespace afcis

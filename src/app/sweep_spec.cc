@@ -1,0 +1,120 @@
+#include "app/sweep_spec.h"
+
+#include <nlohmann/json.hpp>
+
+#include "app/section_reader.h"
+#include "app/study_error.h"
+#include "app/study_keys.h"
+#include "app/tune_spec.h"
+
+namespace afcis {
+
+SweepSpec ReadSweepSpec(const Study& study) {
+  const std::string file = study.source.string();
+  const auto view = study.document.at_path("sweep");
+  if (!view || !view.is_table())
+    throw StudyError(file + ": kind = \"sweep\" needs a [sweep] section with [[sweep.variables]]");
+  SectionReader r(view.as_table(), "sweep", file);
+  SweepSpec spec;
+  const std::string method = r.Text("method", "grid", {"grid", "lhs", "sobol", "random"});
+  spec.design.method = method == "grid"    ? SweepMethod::kGrid
+                       : method == "lhs"   ? SweepMethod::kLhs
+                       : method == "sobol" ? SweepMethod::kSobol
+                                           : SweepMethod::kRandom;
+  spec.design.samples = r.Integer("samples", 100, 1, 1L << 40);
+  spec.design.seed = static_cast<std::uint64_t>(r.Integer("seed", 1, 0, 1L << 53));
+  spec.chunk = r.Integer("chunk", spec.chunk, 1, 1000000);
+  if (const toml::node* m = r.Node("metrics")) {
+    const toml::array* a = m->as_array();
+    if (!a || a->empty()) r.Fail(*m, "metrics", "must be a list of metric names");
+    for (const toml::node& e : *a) {
+      const auto name = e.value<std::string>();
+      const auto info = name ? FindMetric(*name) : std::nullopt;
+      if (!info) r.Fail(e, "metrics", "every entry must be a metric name of MODEL.md section 7");
+      spec.metrics.push_back(*info);
+    }
+  } else {
+    spec.metrics.assign(kMetricTable.begin(), kMetricTable.end());
+  }
+  const toml::node* vars = r.Node("variables");
+  const toml::array* array = vars ? vars->as_array() : nullptr;
+  if (!array || array->empty() || !array->is_array_of_tables())
+    throw StudyError((vars ? NodeSubject(*vars, "sweep.variables", file) : file) +
+                     ": needs [[sweep.variables]] tables with path and lower/upper or values");
+  r.Finish();
+
+  for (std::size_t i = 0; i < array->size(); ++i) {
+    const std::string where = "sweep.variables[" + std::to_string(i) + "]";
+    const toml::table& entry = *array->at(i).as_table();
+    SectionReader v(&entry, where, file);
+    SweepVariable var;
+    var.path = v.Text("path", "");
+    const KeySpec* key = FindKey(var.path, study.config.road.type);
+    if (!key || key->Section() == "study" || key->Section() == "metrics")
+      throw StudyError((entry.get("path") ? NodeSubject(*entry.get("path"), where + ".path", file)
+                                          : NodeSubject(entry, where, file)) +
+                       ": must name a study key of the model, e.g. \"controller.mass_estimate\"");
+    if (const toml::node* values = v.Node("values")) {
+      const toml::array* a = values->as_array();
+      if (!a || a->empty()) v.Fail(*values, "values", "must be a non-empty list");
+      for (const toml::node& e : *a) {
+        std::string text;
+        if (auto s = e.value<std::string>()) text = *s;
+        else if (auto d = e.value<double>()) text = FormatNumber(*d);
+        else v.Fail(e, "values", "entries must be text or numbers");
+        const auto why = key->Numeric() ? key->CheckNumber(std::stod(text)) : key->CheckText(text);
+        if (why) v.Fail(e, "values", text + ": " + *why);
+        var.choices.push_back(text);
+      }
+    } else {
+      if (!key->Numeric())
+        v.Fail(entry, "path", var.path + " takes text: give values = [...]");
+      const auto lower = v.OptionalNumber("lower"), upper = v.OptionalNumber("upper");
+      if (!lower || !upper) throw StudyError(NodeSubject(entry, where, file) + ": needs lower and upper (or values)");
+      var.lower = *lower;
+      var.upper = *upper;
+      if (var.lower > var.upper)
+        v.Fail(*entry.get("upper"), "upper", "must be >= lower = " + FormatNumber(var.lower));
+      for (const char* bound : {"lower", "upper"})
+        if (auto why = key->CheckNumber(bound[0] == 'l' ? var.lower : var.upper))
+          v.Fail(*entry.get(bound), bound, "outside " + var.path + "'s range: " + *why);
+      var.count = static_cast<int>(v.Integer("count", 5, 1, 1000000));
+      var.log_scale = v.Text("scale", "linear", {"linear", "log"}) == "log";
+      if (var.log_scale && !(var.lower > 0)) v.Fail(*entry.get("scale"), "scale", "\"log\" needs lower > 0");
+    }
+    v.Finish();
+    spec.variables.push_back(var);
+  }
+  if (study.document.contains("objective") || study.document.contains("constraints"))
+    spec.objective = ReadObjectiveSpec(study);
+  return spec;
+}
+
+SimulationConfig PointConfig(const SimulationConfig& base, const std::vector<SweepVariable>& variables,
+                             const std::vector<double>& u) {
+  SimulationConfig c = base;
+  for (std::size_t i = 0; i < variables.size(); ++i) {
+    const SweepVariable& v = variables[i];
+    if (v.choices.empty()) {
+      SetNumber(c, v.path, ValueAt(v, u[i]));
+    } else {
+      const std::string& choice = v.choices[ChoiceAt(v, u[i])];
+      const KeySpec* key = FindKey(v.path, c.road.type);
+      if (key && key->Numeric()) SetNumber(c, v.path, std::stod(choice));
+      else SetText(c, v.path, choice);
+    }
+  }
+  return c;
+}
+
+std::string PointParametersJson(const std::vector<SweepVariable>& variables, const std::vector<double>& u) {
+  nlohmann::json j = nlohmann::json::object();
+  for (std::size_t i = 0; i < variables.size(); ++i) {
+    const SweepVariable& v = variables[i];
+    if (v.choices.empty()) j[v.path] = ValueAt(v, u[i]);
+    else j[v.path] = v.choices[ChoiceAt(v, u[i])];
+  }
+  return j.dump();
+}
+
+}  // namespace afcis

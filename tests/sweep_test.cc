@@ -1,0 +1,190 @@
+// Sweeps: design counts and bounds, the same points.csv for any --jobs, and a
+// run killed with SIGKILL part-way that --resume completes with every point
+// exactly once and an intact catalogue.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <fcntl.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "app/catalog.h"
+#include "tuners/sweep_design.h"
+
+namespace afcis {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(SweepDesign, GridHasTheProductOfItsLevelsAndHitsTheBounds) {
+  const std::vector<SweepVariable> vars{{"a", 1, 3, 3, false, {}}, {"b", 10, 1000, 3, true, {}},
+                                        {"c", 0, 0, 1, false, {"x", "y"}}};
+  const SweepDesign grid{SweepMethod::kGrid, 0, 1};
+  EXPECT_EQ(DesignPointCount(grid, vars), 18);
+  const auto pts = DesignPoints(grid, vars);
+  ASSERT_EQ(pts.size(), 18u);
+  std::set<double> a, b;
+  std::set<std::size_t> c;
+  for (const auto& p : pts) {
+    a.insert(ValueAt(vars[0], p[0]));
+    b.insert(ValueAt(vars[1], p[1]));
+    c.insert(ChoiceAt(vars[2], p[2]));
+  }
+  EXPECT_EQ(a, (std::set<double>{1, 2, 3}));
+  EXPECT_EQ(b.size(), 3u);
+  EXPECT_DOUBLE_EQ(*b.begin(), 10);
+  EXPECT_NEAR(*std::next(b.begin()), 100, 1e-9);  // log scale: the geometric midpoint
+  EXPECT_DOUBLE_EQ(*b.rbegin(), 1000);
+  EXPECT_EQ(c, (std::set<std::size_t>{0, 1}));
+}
+
+TEST(SweepDesign, SpaceFillingDesignsHaveTheirCountAndStayInBounds) {
+  const std::vector<SweepVariable> vars{{"a", -1, 1, 0, false, {}}, {"b", 0.1, 10, 0, true, {}},
+                                        {"c", 0, 0, 1, false, {"p", "q", "r"}}};
+  for (SweepMethod m : {SweepMethod::kLhs, SweepMethod::kSobol, SweepMethod::kRandom}) {
+    const SweepDesign d{m, 64, 9};
+    const auto pts = DesignPoints(d, vars);
+    ASSERT_EQ(pts.size(), 64u);
+    ASSERT_EQ(DesignPointCount(d, vars), 64);
+    std::set<std::size_t> choices;
+    for (const auto& p : pts) {
+      ASSERT_GE(ValueAt(vars[0], p[0]), -1.0);
+      ASSERT_LE(ValueAt(vars[0], p[0]), 1.0);
+      ASSERT_GE(ValueAt(vars[1], p[1]), 0.1);
+      ASSERT_LE(ValueAt(vars[1], p[1]), 10.0);
+      choices.insert(ChoiceAt(vars[2], p[2]));
+    }
+    EXPECT_EQ(choices.size(), 3u);
+    EXPECT_EQ(DesignPoints(d, vars), pts);  // a pure function of the seed
+  }
+  // LHS: one point per stratum of every dimension.
+  const auto lhs = DesignPoints({SweepMethod::kLhs, 16, 3}, vars);
+  std::set<int> strata;
+  for (const auto& p : lhs) strata.insert(static_cast<int>(p[0] * 16));
+  EXPECT_EQ(strata.size(), 16u);
+  // Sobol: the first points of the base-2 sequence in dimension 1.
+  const auto sobol = DesignPoints({SweepMethod::kSobol, 3, 0}, vars);
+  EXPECT_EQ(sobol[0][0], 0.5);
+  EXPECT_EQ(sobol[1][0], 0.75);
+  EXPECT_EQ(sobol[2][0], 0.25);
+}
+
+std::string Slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path FreshDir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("afcis_sweep_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+fs::path WriteSweep(const fs::path& dir, int mass_levels, int freq_levels) {
+  const fs::path file = dir / "sweep.toml";
+  std::ofstream(file) << "[study]\nname = \"small_sweep\"\nkind = \"sweep\"\n"
+                         "[simulation]\nduration = 2.0\n"
+                         "[sweep]\nmethod = \"grid\"\nchunk = 4\nmetrics = [\"rms_body_acc\", \"max_susp_defl\", \"mode_psd_db\"]\n"
+                         "[[sweep.variables]]\npath = \"shaper.type\"\nvalues = [\"zv\", \"zvdd\"]\n"
+                         "[[sweep.variables]]\npath = \"controller.mass_estimate\"\nlower = 150.0\nupper = 430.0\ncount = "
+                      << mass_levels
+                      << "\n[[sweep.variables]]\npath = \"shaper.frequency\"\nlower = 0.9\nupper = 1.7\ncount = "
+                      << freq_levels << "\n";
+  return file;
+}
+
+int Afcis(const std::string& args) {
+  return std::system((std::string(AFCIS_BINARY) + " " + args + " --quiet > /dev/null 2>&1").c_str());
+}
+
+TEST(Sweep, PointsAreTheSameWhateverTheJobCount) {
+  const fs::path dir = FreshDir("jobs");
+  const fs::path study = WriteSweep(dir, 4, 3);
+  ASSERT_EQ(Afcis("run " + study.string() + " --jobs 1 --results " + (dir / "r").string() + " --out " + (dir / "j1").string()), 0);
+  ASSERT_EQ(Afcis("run " + study.string() + " --jobs 2 --results " + (dir / "r").string() + " --out " + (dir / "j2").string()), 0);
+  const std::string a = Slurp(dir / "j1/points.csv");
+  EXPECT_EQ(a, Slurp(dir / "j2/points.csv"));
+  EXPECT_EQ(std::count(a.begin(), a.end(), '\n'), 1 + 24);
+  const auto s = nlohmann::json::parse(Slurp(dir / "j1/summary.json"));
+  EXPECT_EQ(s["points"], 24);
+  EXPECT_TRUE(s["complete"].get<bool>());
+  EXPECT_TRUE(fs::exists(dir / "j1/sweep.png"));
+}
+
+TEST(Sweep, KilledRunResumesWithEveryPointExactlyOnce) {
+  const fs::path dir = FreshDir("kill");
+  const fs::path study = WriteSweep(dir, 12, 16);  // 384 points
+  const fs::path results = dir / "r";
+  // Reference: the same sweep uninterrupted.
+  ASSERT_EQ(Afcis("run " + study.string() + " --jobs 2 --results " + (dir / "ref").string() + " --out " +
+                  (dir / "ref_run").string()), 0);
+
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    const pid_t child = fork();
+    if (child == 0) {
+      const std::string r = results.string(), s = study.string();
+      const int devnull = ::open("/dev/null", O_WRONLY);
+      dup2(devnull, 1);
+      dup2(devnull, 2);
+      if (attempt == 0) {
+        execl(AFCIS_BINARY, AFCIS_BINARY, "run", s.c_str(), "--jobs", "2", "--results", r.c_str(), nullptr);
+      } else {
+        execl(AFCIS_BINARY, AFCIS_BINARY, "run", s.c_str(), "--jobs", "2", "--resume", "--results", r.c_str(), nullptr);
+      }
+      _exit(127);
+    }
+    // Kill once some points (different counts each attempt) are committed.
+    const long target = 30 + 50 * attempt;
+    for (int wait = 0; wait < 3000; ++wait) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+      if (!fs::exists(results / "catalog.sqlite")) continue;
+      try {
+        Catalog c(results / "catalog.sqlite");
+        const auto runs = c.ListRuns();
+        if (!runs.empty() && runs.back().evaluations >= target) break;
+      } catch (const std::exception&) {
+      }
+    }
+    kill(child, SIGKILL);
+    int status = 0;
+    waitpid(child, &status, 0);
+    ASSERT_TRUE(WIFSIGNALED(status)) << "the run finished before it could be killed";
+    Catalog c(results / "catalog.sqlite");
+    const auto runs = c.ListRuns();
+    ASSERT_EQ(runs.size(), 1u);
+    EXPECT_EQ(runs[0].status, "running");  // killed: nobody marked it
+    EXPECT_LT(runs[0].evaluations, 384);
+  }
+  ASSERT_EQ(Afcis("run " + study.string() + " --jobs 2 --resume --results " + results.string()), 0);
+
+  Catalog catalog(results / "catalog.sqlite");
+  EXPECT_EQ(catalog.IntegrityCheck(), "ok");
+  const auto runs = catalog.ListRuns();
+  ASSERT_EQ(runs.size(), 1u);  // resumed, never restarted
+  EXPECT_EQ(runs[0].status, "finished");
+  const std::vector<long> idx = catalog.PointIndices(runs[0].id);
+  ASSERT_EQ(idx.size(), 384u);
+  for (long i = 0; i < 384; ++i) EXPECT_EQ(idx[i], i);
+  EXPECT_EQ(Slurp(fs::path(runs[0].run_dir) / "points.csv"), Slurp(dir / "ref_run/points.csv"));
+}
+
+TEST(Sweep, ResumeWithoutAnUnfinishedRunIsBadInput) {
+  const fs::path dir = FreshDir("noresume");
+  const fs::path study = WriteSweep(dir, 2, 2);
+  EXPECT_EQ(WEXITSTATUS(Afcis("run " + study.string() + " --resume --results " + (dir / "r").string())), 2);
+}
+
+}  // namespace
+}  // namespace afcis
