@@ -13,6 +13,7 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 option(AFCIS_NATIVE "Compile for this machine's CPU (-march=native)" OFF)
 option(AFCIS_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(AFCIS_BUILD_BENCH "Build the Google Benchmark suite" ON)
+option(AFCIS_WITH_MPI "Spread sweeps over MPI ranks (OpenMPI) when MPI is found" ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(NLopt REQUIRED)
@@ -23,6 +24,10 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(SQLite3 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(Boost 1.70 REQUIRED)  # boost/random/sobol.hpp (header only)
+if(AFCIS_WITH_MPI)
+  find_package(MPI COMPONENTS CXX)
+endif()
 
 # Warnings for our own code only (dependencies come in as SYSTEM includes).
 add_library(afcis_warnings INTERFACE)
@@ -50,7 +55,8 @@ target_link_libraries(afcis_objectives PUBLIC afcis_kernel)
 file(GLOB AFCIS_TUNERS_SOURCES CONFIGURE_DEPENDS tuners/*.cc)
 add_library(afcis_tuners STATIC ${AFCIS_TUNERS_SOURCES})
 target_include_directories(afcis_tuners PUBLIC .)
-target_link_libraries(afcis_tuners PUBLIC afcis_objectives NLopt::nlopt Ceres::ceres Threads::Threads)
+target_link_libraries(afcis_tuners PUBLIC afcis_objectives NLopt::nlopt Ceres::ceres Threads::Threads
+  Boost::headers)
 
 # Study files, results, reports: everything the CLI does, as a library the tests link.
 file(GLOB AFCIS_APP_SOURCES CONFIGURE_DEPENDS src/app/*.cc)
@@ -60,6 +66,11 @@ target_include_directories(afcis_app PUBLIC src)
 target_compile_definitions(afcis_app PUBLIC AFCIS_VERSION="${PROJECT_VERSION}")
 target_link_libraries(afcis_app PUBLIC afcis_tuners tomlplusplus::tomlplusplus
   nlohmann_json::nlohmann_json SQLite::SQLite3 Threads::Threads)
+if(AFCIS_WITH_MPI AND MPI_CXX_FOUND)
+  target_compile_definitions(afcis_app PUBLIC AFCIS_WITH_MPI=1)
+  target_link_libraries(afcis_app PUBLIC MPI::MPI_CXX)
+  message(STATUS "afcis: MPI sweeps enabled (${MPI_CXX_LIBRARIES})")
+endif()
 
 add_executable(afcis src/app/main.cc)
 target_link_libraries(afcis PRIVATE afcis_app CLI11::CLI11)

@@ -125,7 +125,8 @@ TEST(HydraulicFit, SplineErrorFallsAtFourthOrder) {
     }
     const CubicSpline s(x, y);
     double worst = 0;
-    for (double t = 0; t <= 2.0; t += 1e-3) worst = std::max(worst, std::abs(s(t) - std::sin(3.0 * t)));
+    for (double t = 0; t <= 2.0; t += 1e-3)
+      worst = std::max(worst, std::abs(s(t) - std::sin(3.0 * t)));
     return worst;
   };
   const double order = std::log2(max_error(20) / max_error(40));
@@ -142,7 +143,8 @@ TEST(HydraulicFit, NoiseFreeActuatorFitFrom50PercentOffRecoversTheTruth) {
   EXPECT_TRUE(r.converged) << r.full_report;
   ASSERT_EQ(r.parameters.size(), 4u);
   for (const FittedParameter& fp : r.parameters) {
-    EXPECT_NEAR(std::abs(fp.start / ParameterValue(config.actuator, fp.parameter) - 1.0), 0.5, 1e-12);
+    EXPECT_NEAR(std::abs(fp.start / ParameterValue(config.actuator, fp.parameter) - 1.0), 0.5,
+                1e-12);
     EXPECT_LT(std::abs(RelativeError(fp, config.actuator)), 1e-3)
         << HydraulicParameterName(fp.parameter) << " = " << fp.value;
   }
@@ -237,13 +239,16 @@ TEST(HydraulicFit, GammaAndValveGainAreOnlyIdentifiableTogetherFromForce) {
   EXPECT_TRUE(r.rank_deficient);
   bool named = false;
   for (const std::string& w : r.warnings)
-    named = named || w.find("gamma and valve_gain are not separately identifiable") != std::string::npos;
+    named = named ||
+            w.find("gamma and valve_gain are not separately identifiable") != std::string::npos;
   EXPECT_TRUE(named) << ::testing::PrintToString(r.warnings);
   for (const FittedParameter& fp : r.parameters) {
     const bool pair = fp.parameter == HydraulicParameter::kGamma ||
                       fp.parameter == HydraulicParameter::kValveGain;
     EXPECT_EQ(fp.identifiable, !pair) << HydraulicParameterName(fp.parameter);
-    if (!pair) EXPECT_LT(std::abs(RelativeError(fp, config.actuator)), 1e-3);
+    if (!pair) {
+      EXPECT_LT(std::abs(RelativeError(fp, config.actuator)), 1e-3);
+    }
   }
   const double product = r.fitted.gamma * r.fitted.valve_gain;
   EXPECT_NEAR(product / (config.actuator.gamma * config.actuator.valve_gain), 1.0, 1e-3);
@@ -252,7 +257,8 @@ TEST(HydraulicFit, GammaAndValveGainAreOnlyIdentifiableTogetherFromForce) {
   const HydraulicFitResult with_spool = FitHydraulics(p);
   EXPECT_FALSE(with_spool.rank_deficient);
   for (const FittedParameter& fp : with_spool.parameters)
-    EXPECT_LT(std::abs(RelativeError(fp, config.actuator)), 1e-3) << HydraulicParameterName(fp.parameter);
+    EXPECT_LT(std::abs(RelativeError(fp, config.actuator)), 1e-3)
+        << HydraulicParameterName(fp.parameter);
 }
 
 TEST(HydraulicFit, HuberLossIgnoresOutliers) {
@@ -490,34 +496,33 @@ parameters = ["alpha"]
     return RunError(study);
   };
   // Missing signal column: force_n renamed.
-  std::string e = error_with([](std::vector<std::string>& l) {
-    l[0].replace(l[0].find("force_n"), 7, "forc_n");
-  });
+  std::string e = error_with(
+      [](std::vector<std::string>& l) { l[0].replace(l[0].find("force_n"), 7, "forc_n"); });
   EXPECT_NE(e.find(File() + ":13:11: fit.traces[0] = \"data/t.csv\": "), std::string::npos) << e;
   EXPECT_NE(e.find(file + ": no column \"force_n\""), std::string::npos) << e;
   // Missing input column.
-  e = error_with([](std::vector<std::string>& l) {
-    l[0].replace(l[0].find("current_a"), 9, "current");
-  });
+  e = error_with(
+      [](std::vector<std::string>& l) { l[0].replace(l[0].find("current_a"), 9, "current"); });
   EXPECT_NE(e.find("no column \"current_a\""), std::string::npos) << e;
   // Non-uniform time: row 11 (line 12) moved by 1e-6 s.
-  e = error_with([](std::vector<std::string>& l) { l[11].replace(0, l[11].find(','), "0.010001"); });
+  e = error_with(
+      [](std::vector<std::string>& l) { l[11].replace(0, l[11].find(','), "0.010001"); });
   EXPECT_NE(e.find(file + ":12: column 1 \"time_s\" = 0.010001: not uniformly sampled"),
             std::string::npos)
       << e;
   // Non-increasing time.
   e = error_with([](std::vector<std::string>& l) { l[11].replace(0, l[11].find(','), "0.009"); });
-  EXPECT_NE(e.find(file + ":12: column 1 \"time_s\" = 0.009: must be > 0.009"), std::string::npos) << e;
+  EXPECT_NE(e.find(file + ":12: column 1 \"time_s\" = 0.009: must be > 0.009"), std::string::npos)
+      << e;
   // NaN and empty cells.
   e = error_with([](std::vector<std::string>& l) {
-    l[5].replace(l[5].rfind(','), std::string::npos, ",nan");
+    l[5].erase(l[5].rfind(',') + 1);
+    l[5] += "nan";
   });
   EXPECT_NE(e.find(file + ":6: column 14 \"tyre_defl_m\" = \"nan\": NaN is not allowed"),
             std::string::npos)
       << e;
-  e = error_with([](std::vector<std::string>& l) {
-    l[7].replace(l[7].rfind(','), std::string::npos, ",");
-  });
+  e = error_with([](std::vector<std::string>& l) { l[7].erase(l[7].rfind(',') + 1); });
   EXPECT_NE(e.find(file + ":8: column 14 \"tyre_defl_m\": empty cell"), std::string::npos) << e;
   // A missing file.
   fs::remove(dir_ / "data/t.csv");
@@ -564,15 +569,17 @@ TEST_F(FitCommandTest, BadFitKeysNameThePlaceTheValueAndWhatIsAllowed) {
   for (const Case& c : cases) {
     const std::string e = RunError(head + c.body);
     EXPECT_NE(e.find(File()), std::string::npos) << e;
-    EXPECT_NE(e.find(c.expected), std::string::npos) << "expected: " << c.expected << "\ngot: " << e;
+    EXPECT_NE(e.find(c.expected), std::string::npos)
+        << "expected: " << c.expected << "\ngot: " << e;
   }
   // beta = 0 cannot be fitted in log space.
   std::string zero_beta = kHead;
   zero_beta.replace(zero_beta.find("beta = 0.5"), 10, "beta = 0.0");
   const std::string e =
       RunError(zero_beta + "[fit]\ntraces = [\"data/t.csv\"]\nparameters = [\"beta\"]\n");
-  EXPECT_NE(e.find("fit.parameters[0] = \"beta\": actuator.beta = 0 cannot start a fit in log space"),
-            std::string::npos)
+  EXPECT_NE(
+      e.find("fit.parameters[0] = \"beta\": actuator.beta = 0 cannot start a fit in log space"),
+      std::string::npos)
       << e;
 }
 

@@ -20,12 +20,12 @@ namespace afcis {
 
 // The measured inputs, prepared once per trace: the velocity at every RK4 stage time.
 struct ActuatorInputs {
-  double dt = 0.0;                       // s, sample period of the uniform trace
-  int substeps = 2;                      // RK4 steps per sample period, >= 1
-  std::vector<double> current;           // A: i_k, k = 0..N
-  std::vector<double> stage_velocity;    // m/s: v(t_0 + m dt / (2 substeps)), m = 0..2 substeps N
-  double initial_pressure = 0.0;         // Pa: pl(t_0)
-  double initial_spool = 0.0;            // m: xv(t_0)
+  double dt = 0.0;                     // s, sample period of the uniform trace
+  int substeps = 2;                    // RK4 steps per sample period, >= 1
+  std::vector<double> current;         // A: i_k, k = 0..N
+  std::vector<double> stage_velocity;  // m/s: v(t_0 + m dt / (2 substeps)), m = 0..2 substeps N
+  double initial_pressure = 0.0;       // Pa: pl(t_0)
+  double initial_spool = 0.0;          // m: xv(t_0)
 
   long LastSample() const { return static_cast<long>(current.size()) - 1; }
 };
@@ -63,7 +63,8 @@ bool SimulateActuator(const ActuatorParams<T>& params, const ActuatorInputs& in,
     if (k == last) return true;
     const T current(in.current[k]);
     for (int j = 0; j < in.substeps; ++j) {
-      const double* v = &in.stage_velocity[k * stride + 2 * j];  // v[0], v[1], v[2]: t, t + h/2, t + h
+      const double* v =
+          &in.stage_velocity[k * stride + 2 * j];  // v[0], v[1], v[2]: t, t + h/2, t + h
       rates(pl, xv, v[0], current, k1);
       rates(pl + (0.5 * h) * k1[kPl], xv + (0.5 * h) * k1[kXv], v[1], current, k2);
       rates(pl + (0.5 * h) * k2[kPl], xv + (0.5 * h) * k2[kXv], v[1], current, k3);

@@ -29,15 +29,16 @@ constexpr double kCorrelationWarning = 0.99;
 constexpr double kMinReciprocalCondition = 1e-14;
 
 constexpr std::string_view kColumnNames[kTraceColumns] = {
-    "time_s",        "road_m",        "body_disp_m",   "body_vel_mps", "wheel_disp_m",
-    "wheel_vel_mps", "pressure_pa",   "spool_m",       "body_acc_mps2", "force_n",
-    "current_a",     "reference_m",   "susp_defl_m",   "tyre_defl_m"};
-constexpr int kForceColumn = 9, kPressureColumn = 6, kSpoolColumn = 7;
+    "time_s",        "road_m",      "body_disp_m", "body_vel_mps",  "wheel_disp_m",
+    "wheel_vel_mps", "pressure_pa", "spool_m",     "body_acc_mps2", "force_n",
+    "current_a",     "reference_m", "susp_defl_m", "tyre_defl_m"};
+constexpr int kRoadColumn = 1, kPressureColumn = 6, kSpoolColumn = 7, kForceColumn = 9,
+              kReferenceColumn = 11;
 
 bool Fittable(FitMode mode, int column) {
   if (mode == FitMode::kActuator)
     return column == kForceColumn || column == kPressureColumn || column == kSpoolColumn;
-  return column > 1 && column < kTraceColumns && column != 11;
+  return column > kRoadColumn && column < kTraceColumns && column != kReferenceColumn;
 }
 
 std::string Number(double v) {
@@ -145,12 +146,11 @@ class TraceResidual {
  public:
   TraceResidual(const HydraulicFitProblem& problem, const ReferenceTrace& trace)
       : problem_(problem), trace_(trace), model_(problem, trace) {
-    for (const MeasuredSignal& s : trace.signals) factor_.push_back(std::sqrt(s.weight) / Rms(s.values));
+    for (const MeasuredSignal& s : trace.signals)
+      factor_.push_back(std::sqrt(s.weight) / Rms(s.values));
   }
 
-  int ResidualCount() const {
-    return static_cast<int>(trace_.signals.size() * trace_.time.size());
-  }
+  int ResidualCount() const { return static_cast<int>(trace_.signals.size() * trace_.time.size()); }
 
   template <typename T>
   bool operator()(T const* const* theta, T* residuals) const {
@@ -198,9 +198,9 @@ void CheckTrace(const HydraulicFitProblem& problem, const ReferenceTrace& t) {
   for (const MeasuredSignal& s : t.signals) {
     if (s.column < 0 || s.column >= kTraceColumns || !Fittable(problem.mode, s.column))
       fail("signal column " + std::to_string(s.column) + " cannot be fitted in this mode");
-    if (s.values.size() != n) fail("signal " + std::string(kColumnNames[s.column]) + " has " +
-                                   std::to_string(s.values.size()) + " samples, time has " +
-                                   std::to_string(n));
+    if (s.values.size() != n)
+      fail("signal " + std::string(kColumnNames[s.column]) + " has " +
+           std::to_string(s.values.size()) + " samples, time has " + std::to_string(n));
     if (!(s.weight > 0.0) || !std::isfinite(s.weight)) fail("signal weight must be > 0");
     if (!(Rms(s.values) > 0.0))
       fail("signal " + std::string(kColumnNames[s.column]) +
@@ -318,7 +318,9 @@ class FitCallback final : public ceres::IterationCallback {
 Eigen::MatrixXd DenseJacobian(ceres::Problem& problem, int columns) {
   ceres::CRSMatrix crs;
   double cost = 0;
-  problem.Evaluate(ceres::Problem::EvaluateOptions(), &cost, nullptr, nullptr, &crs);
+  if (!problem.Evaluate(ceres::Problem::EvaluateOptions(), &cost, nullptr, nullptr, &crs) ||
+      crs.num_rows == 0)
+    throw std::runtime_error("the model diverges at the fitted parameters (Jacobian)");
   Eigen::MatrixXd j = Eigen::MatrixXd::Zero(crs.num_rows, columns);
   for (int r = 0; r < crs.num_rows; ++r)
     for (int i = crs.rows[r]; i < crs.rows[r + 1]; ++i) j(r, crs.cols[i]) = crs.values[i];
@@ -372,13 +374,13 @@ void Uncertainty(const HydraulicFitProblem& p, ceres::Problem& problem, double* 
         (names.size() > 1 ? "parameters " + list + " are not separately identifiable"
                           : "parameter " + list + " is not identifiable") +
         ": the covariance is rank deficient (singular value ratio " + Number(sv(i) / sv(0)) +
-        " < 1e-7); moving along " + direction + " leaves every residual unchanged" +
+        ", Ceres' limit 1e-7); moving along " + direction + " leaves every residual unchanged" +
         (names.size() > 1 ? ", so fit one of them and hold the other at its study value" : ""));
   };
   for (int i = 0; i < n; ++i)
     if (sv(i) < threshold) name_null_space(i);
-  result.rank_deficient = std::find(identifiable.begin(), identifiable.end(), false) !=
-                          identifiable.end();
+  result.rank_deficient =
+      std::find(identifiable.begin(), identifiable.end(), false) != identifiable.end();
   auto compute = [&]() {
     ceres::Covariance covariance(options);
     if (!covariance.Compute(blocks, &problem)) return false;
@@ -399,10 +401,10 @@ void Uncertainty(const HydraulicFitProblem& p, ceres::Problem& problem, double* 
   for (int a = 0; a < n; ++a)
     for (int b = 0; b < n; ++b) {
       if (!identifiable[a] || !identifiable[b]) continue;
-      result.correlation(a, b) = a == b ? 1.0
-                                        : result.covariance(a, b) /
-                                              std::sqrt(result.covariance(a, a) *
-                                                        result.covariance(b, b));
+      result.correlation(a, b) =
+          a == b ? 1.0
+                 : result.covariance(a, b) /
+                       std::sqrt(result.covariance(a, a) * result.covariance(b, b));
     }
   for (int a = 0; a < n; ++a) {
     FittedParameter& fp = result.parameters[a];
@@ -418,11 +420,11 @@ void Uncertainty(const HydraulicFitProblem& p, ceres::Problem& problem, double* 
         result.warnings.push_back(
             std::string("parameters ") + HydraulicParameterName(p.fitted[a]) + " and " +
             HydraulicParameterName(p.fitted[b]) + " are not separately identifiable from these " +
-            "traces: correlation " + Number(c) + " (|corr| > 0.99); the traces determine " +
-            "mainly one combination of them, each alone only to 1-sigma " +
+            "traces: correlation " + Number(c) + " (|corr| > 0.99); they determine mainly " +
+            "one combination of the two (1-sigma of each alone: " +
             Number(100 * result.parameters[a].relative_sigma) + " % and " +
-            Number(100 * result.parameters[b].relative_sigma) + " %, and only as far as the " +
-            "model is exact");
+            Number(100 * result.parameters[b].relative_sigma) + " %, valid only as far as " +
+            "the model is exact)");
     }
 }
 
@@ -430,22 +432,32 @@ void Uncertainty(const HydraulicFitProblem& p, ceres::Problem& problem, double* 
 
 const char* HydraulicParameterName(HydraulicParameter p) {
   switch (p) {
-    case HydraulicParameter::kAlpha: return "alpha";
-    case HydraulicParameter::kBeta: return "beta";
-    case HydraulicParameter::kGamma: return "gamma";
-    case HydraulicParameter::kValveTimeConstant: return "valve_time_constant";
-    case HydraulicParameter::kValveGain: break;
+    case HydraulicParameter::kAlpha:
+      return "alpha";
+    case HydraulicParameter::kBeta:
+      return "beta";
+    case HydraulicParameter::kGamma:
+      return "gamma";
+    case HydraulicParameter::kValveTimeConstant:
+      return "valve_time_constant";
+    case HydraulicParameter::kValveGain:
+      break;
   }
   return "valve_gain";
 }
 
 const char* HydraulicParameterUnit(HydraulicParameter p) {
   switch (p) {
-    case HydraulicParameter::kAlpha: return "N/m^5";
-    case HydraulicParameter::kBeta: return "1/s";
-    case HydraulicParameter::kGamma: return "N/(m^(5/2) kg^(1/2))";
-    case HydraulicParameter::kValveTimeConstant: return "s";
-    case HydraulicParameter::kValveGain: break;
+    case HydraulicParameter::kAlpha:
+      return "N/m^5";
+    case HydraulicParameter::kBeta:
+      return "1/s";
+    case HydraulicParameter::kGamma:
+      return "N/(m^(5/2) kg^(1/2))";
+    case HydraulicParameter::kValveTimeConstant:
+      return "s";
+    case HydraulicParameter::kValveGain:
+      break;
   }
   return "m/A";
 }
@@ -567,8 +579,7 @@ HydraulicFitResult FitHydraulics(const HydraulicFitProblem& p) {
   result.initial_cost = summary.initial_cost;
   result.final_cost = summary.final_cost;
   result.solve_time_s = summary.total_time_in_seconds;
-  if (!summary.IsSolutionUsable())
-    throw std::runtime_error("Ceres failed: " + summary.message);
+  if (!summary.IsSolutionUsable()) throw std::runtime_error("Ceres failed: " + summary.message);
 
   result.fitted = ParamsAt(p, theta.data());
   const double upper_theta_tol = 1e-6;
@@ -584,11 +595,12 @@ HydraulicFitResult FitHydraulics(const HydraulicFitProblem& p) {
     result.parameters.push_back(fp);
     if (fp.at_bound)
       result.warnings.push_back(std::string(HydraulicParameterName(fp.parameter)) + " = " +
-                                Number(fp.value) + " is at its bound [" + Number(fp.lower) +
-                                ", " + Number(fp.upper) +
+                                Number(fp.value) + " is at its bound [" + Number(fp.lower) + ", " +
+                                Number(fp.upper) +
                                 "]: the fit is limited by the bound, not by the data");
   }
-  if (result.interrupted) result.warnings.push_back("the fit was interrupted before convergence");
+  if (result.interrupted)
+    result.warnings.push_back("the fit was interrupted before convergence");
   else if (!result.converged)
     result.warnings.push_back("Ceres did not converge (" + result.termination + ": " +
                               result.message + ")");
@@ -598,7 +610,8 @@ HydraulicFitResult FitHydraulics(const HydraulicFitProblem& p) {
   result.covariance_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - covariance_start).count();
 
-  for (const ReferenceTrace& t : p.traces) result.fit_traces.push_back(Evaluate(p, t, result.fitted));
+  for (const ReferenceTrace& t : p.traces)
+    result.fit_traces.push_back(Evaluate(p, t, result.fitted));
   for (const ReferenceTrace& t : p.holdout) {
     result.holdout_traces.push_back(Evaluate(p, t, result.fitted));
     if (result.holdout_traces.back().diverged)

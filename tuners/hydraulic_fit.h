@@ -55,11 +55,16 @@ const char* HydraulicParameterUnit(HydraulicParameter p);
 template <typename T>
 T& ParameterRef(ActuatorParams<T>& a, HydraulicParameter p) {
   switch (p) {
-    case HydraulicParameter::kAlpha: return a.alpha;
-    case HydraulicParameter::kBeta: return a.beta;
-    case HydraulicParameter::kGamma: return a.gamma;
-    case HydraulicParameter::kValveTimeConstant: return a.valve_time_constant;
-    case HydraulicParameter::kValveGain: break;
+    case HydraulicParameter::kAlpha:
+      return a.alpha;
+    case HydraulicParameter::kBeta:
+      return a.beta;
+    case HydraulicParameter::kGamma:
+      return a.gamma;
+    case HydraulicParameter::kValveTimeConstant:
+      return a.valve_time_constant;
+    case HydraulicParameter::kValveGain:
+      break;
   }
   return a.valve_gain;
 }
@@ -87,8 +92,8 @@ struct MeasuredSignal {
 
 // One reference trace on a uniform grid t_k = time[0] + k dt, k = 0..N.
 struct ReferenceTrace {
-  std::string label;                   // for reports: the file it came from
-  std::vector<double> time;            // s
+  std::string label;                    // for reports: the file it came from
+  std::vector<double> time;             // s
   std::vector<MeasuredSignal> signals;  // what is fitted
   // Actuator mode: the measured inputs and the initial state.
   std::vector<double> current;          // A, i_k held over [t_k, t_k+1)
@@ -102,20 +107,20 @@ struct ReferenceTrace {
 
 struct HydraulicFitProblem {
   FitMode mode = FitMode::kActuator;
-  ActuatorParams<double> start;              // the fitted parameters start here, the rest stay
-  std::vector<HydraulicParameter> fitted;    // any non-empty subset, no repeats
-  std::vector<double> lower;                 // absolute bounds per fitted parameter,
-  std::vector<double> upper;                 //   0 < lower <= start <= upper
-  std::vector<ReferenceTrace> traces;        // fitted jointly, >= 1
-  std::vector<ReferenceTrace> holdout;       // only evaluated at the result
-  int substeps = 2;                          // actuator mode: RK4 steps per sample
+  ActuatorParams<double> start;            // the fitted parameters start here, the rest stay
+  std::vector<HydraulicParameter> fitted;  // any non-empty subset, no repeats
+  std::vector<double> lower;               // absolute bounds per fitted parameter,
+  std::vector<double> upper;               //   0 < lower <= start <= upper
+  std::vector<ReferenceTrace> traces;      // fitted jointly, >= 1
+  std::vector<ReferenceTrace> holdout;     // only evaluated at the result
+  int substeps = 2;                        // actuator mode: RK4 steps per sample
   FitLoss loss = FitLoss::kNone;
-  double loss_scale = 0.05;                  // > 0, in units of the normalised residual
+  double loss_scale = 0.05;  // > 0, in units of the normalised residual
   FitJacobian jacobian = FitJacobian::kAutodiff;
   int max_iterations = 100;
   int num_threads = 1;
-  std::function<bool()> stop;                       // polled every iteration: true ends the fit
-  std::function<void(const std::string&)> log;      // one line per iteration, if set
+  std::function<bool()> stop;                   // polled every iteration: true ends the fit
+  std::function<void(const std::string&)> log;  // one line per iteration, if set
 };
 
 struct FittedParameter {
@@ -124,8 +129,8 @@ struct FittedParameter {
   double sigma = 0;           // 1-sigma in the parameter's unit; NaN if not identifiable
   double relative_sigma = 0;  // sigma of ln p
   double lower = 0, upper = 0;
-  bool at_bound = false;      // within 1e-6 (relative) of a bound
-  bool identifiable = true;   // false: in the null space of a rank-deficient J'J
+  bool at_bound = false;     // within 1e-6 (relative) of a bound
+  bool identifiable = true;  // false: in the null space of a rank-deficient J'J
 };
 
 struct SignalFit {

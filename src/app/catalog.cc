@@ -220,6 +220,13 @@ std::optional<RunRow> Catalog::FindResumable(const std::string& study, const std
   return std::nullopt;
 }
 
+bool Catalog::HasRunId(const std::string& run_id) {
+  std::lock_guard lock(mutex_);
+  Statement s = Prepare(db_, "SELECT 1 FROM runs WHERE run_id = ?");
+  Bind(s.get(), 1, run_id);
+  return sqlite3_step(s.get()) == SQLITE_ROW;
+}
+
 void Catalog::ReopenRun(long run) {
   std::lock_guard lock(mutex_);
   Statement s = Prepare(db_, "UPDATE runs SET ended = NULL, status = 'running' WHERE id = ?");

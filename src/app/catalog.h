@@ -63,6 +63,7 @@ class Catalog {
   // interrupted or failed), for --resume.
   std::optional<RunRow> FindResumable(const std::string& study, const std::string& study_hash);
   void ReopenRun(long run);
+  bool HasRunId(const std::string& run_id);
   std::string IntegrityCheck();  // "ok" when intact
 
  private:

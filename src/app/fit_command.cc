@@ -66,11 +66,11 @@ std::string Quoted(const std::vector<std::string>& names) {
 
 // One entry of fit.traces or fit.holdout.
 struct TraceSource {
-  std::string label;               // the path as written
-  fs::path file;                   // resolved against the study's directory
-  std::optional<fs::path> study;   // vehicle mode: the study that made the trace
+  std::string label;                 // the path as written
+  fs::path file;                     // resolved against the study's directory
+  std::optional<fs::path> study;     // vehicle mode: the study that made the trace
   const toml::node* node = nullptr;  // for messages
-  std::string where;               // "fit.traces[0]"
+  std::string where;                 // "fit.traces[0]"
 };
 
 struct FitSpec {
@@ -94,21 +94,25 @@ class FitReader {
   FitSpec Read() {
     const toml::node* node = study_.document.get("fit");
     if (node == nullptr)
-      throw StudyError(file_ + ": study.kind = \"fit\" needs a [fit] section (traces, parameters; "
-                               "see `afcis validate` and src/app/fit_command.h)");
+      throw StudyError(file_ +
+                       ": study.kind = \"fit\" needs a [fit] section (traces, parameters; "
+                       "see `afcis validate` and src/app/fit_command.h)");
     if (!node->is_table())
       throw StudyError(NodeSubject(*node, "fit", file_) + ": must be a table [fit]");
     table_ = node->as_table();
     SectionReader r(table_, "fit", file_);
     FitSpec spec;
-    spec.mode = r.Text("mode", "actuator", {"actuator", "vehicle"}) == "vehicle" ? FitMode::kVehicle
-                                                                                 : FitMode::kActuator;
+    spec.mode = r.Text("mode", "actuator", {"actuator", "vehicle"}) == "vehicle"
+                    ? FitMode::kVehicle
+                    : FitMode::kActuator;
     spec.traces = Traces(r, "traces", spec.mode, /*required=*/true);
     spec.holdout = Traces(r, "holdout", spec.mode, /*required=*/false);
     spec.parameters = Parameters(r);
     spec.signals = Signals(r, spec.mode);
     const std::string loss = r.Text("loss", "none", {"none", "huber", "cauchy"});
-    spec.loss = loss == "huber" ? FitLoss::kHuber : loss == "cauchy" ? FitLoss::kCauchy : FitLoss::kNone;
+    spec.loss = loss == "huber"    ? FitLoss::kHuber
+                : loss == "cauchy" ? FitLoss::kCauchy
+                                   : FitLoss::kNone;
     spec.loss_scale = r.Number("loss_scale", 0.05, 0, 1e6, "(signal RMS)", /*lower_open=*/true);
     spec.jacobian = r.Text("jacobian", "autodiff", {"autodiff", "numeric"}) == "numeric"
                         ? FitJacobian::kNumeric
@@ -211,8 +215,8 @@ class FitReader {
 
   std::vector<std::pair<int, double>> Signals(SectionReader& r, FitMode mode) {
     const std::vector<std::string> allowed = Strings(FittableSignals(mode));
-    const std::string rule = "must be one of " + Quoted(allowed) + " (mode = \"" +
-                             ModeName(mode) + "\")";
+    const std::string rule =
+        "must be one of " + Quoted(allowed) + " (mode = \"" + ModeName(mode) + "\")";
     const toml::node* one = r.Node("signal");
     const toml::node* many = r.Node("signals");
     if (one != nullptr && many != nullptr)
@@ -323,8 +327,9 @@ class TraceLoader {
         const auto vs = t.FindColumn("body_vel_mps");
         const auto vu = t.FindColumn("wheel_vel_mps");
         if (!vs || !vu)
-          throw StudyError(file + ": no piston velocity: needs a piston_vel_mps column, or "
-                                  "body_vel_mps and wheel_vel_mps (the columns are " +
+          throw StudyError(file +
+                           ": no piston velocity: needs a piston_vel_mps column, or "
+                           "body_vel_mps and wheel_vel_mps (the columns are " +
                            ColumnList(t) + ")");
         r.piston_velocity.resize(t.RowCount());
         for (std::size_t k = 0; k < t.RowCount(); ++k)
@@ -343,8 +348,9 @@ class TraceLoader {
     r.config = source.config;
     const std::string name = source.source.string();
     if (r.config.controller.type == ControllerType::kPassive)
-      throw StudyError(name + ": controller.type = \"passive\" has no actuator: a vehicle-mode "
-                              "fit needs \"pd\" or \"pd_afc\"");
+      throw StudyError(name +
+                       ": controller.type = \"passive\" has no actuator: a vehicle-mode "
+                       "fit needs \"pd\" or \"pd_afc\"");
     const long n = r.config.SampleCount();
     const double rate = r.config.controller.rate;
     const double dt = (r.time.back() - r.time.front()) / static_cast<double>(r.time.size() - 1);
@@ -353,8 +359,8 @@ class TraceLoader {
       throw StudyError(file + ": " + std::to_string(r.time.size()) + " rows from t = " +
                        Shortest(r.time.front()) + " s, step " + Shortest(dt) + " s; " + name +
                        " simulates " + std::to_string(n + 1) + " samples from 0 s, step 1 / " +
-                       "controller.rate = " + Shortest(1.0 / rate) + " s (simulation.duration = " +
-                       Shortest(r.config.simulation.duration) +
+                       "controller.rate = " + Shortest(1.0 / rate) +
+                       " s (simulation.duration = " + Shortest(r.config.simulation.duration) +
                        " s): a vehicle-mode trace needs that sample grid");
     if (r.config.simulation.integrator != Integrator::kRk4)
       warnings.push_back(src.label + ": " + name +
@@ -414,7 +420,7 @@ std::string PlotDataCsv(const ReferenceTrace& trace, const TraceFit& fit) {
 
 struct Panel {
   std::string csv, title, signal;
-  bool residual = true;  // draw fitted - measured (not when it is zero throughout)
+  bool residual = true;  // draw fitted - measured (not when it is below the CSV's precision)
 };
 
 std::string PlotScript(const std::string& title, const std::vector<Panel>& panels) {
@@ -468,10 +474,9 @@ std::string FittedActuatorToml(const Study& study, const FitSpec& spec,
     std::string note = "held at the study's value";
     for (const FittedParameter& fp : result.parameters) {
       if (fp.parameter != p) continue;
-      note = fp.identifiable
-                 ? "fitted, 1-sigma " + Sig(fp.sigma, 3) + " (" + Sig(100 * fp.relative_sigma, 2) +
-                       " %)"
-                 : "fitted, NOT identifiable from these traces (see the report)";
+      note = fp.identifiable ? "fitted, 1-sigma " + Sig(fp.sigma, 3) + " (" +
+                                   Sig(100 * fp.relative_sigma, 2) + " %)"
+                             : "fitted, NOT identifiable from these traces (see the report)";
     }
     line(HydraulicParameterName(p), ParameterValue(a, p), note);
   }
@@ -491,9 +496,11 @@ std::string ReportMarkdown(const Study& study, const FitSpec& spec, const Hydrau
              ? " (pressure and spool equations driven by the measured current and piston velocity)"
              : " (the closed loop re-simulated with RK4 from each trace's study)")
      << "; Jacobian " << JacobianName(spec.jacobian) << "; loss " << LossName(spec.loss);
-  if (spec.loss != FitLoss::kNone) md << " (scale " << Sig(spec.loss_scale) << " of the signal RMS)";
+  if (spec.loss != FitLoss::kNone)
+    md << " (scale " << Sig(spec.loss_scale) << " of the signal RMS)";
   md << "; " << r.residual_count << " residuals.\n\n";
-  MarkdownTable params({"parameter", "start", "fitted", "1-sigma", "1-sigma (%)", "bounds", "unit"});
+  MarkdownTable params(
+      {"parameter", "start", "fitted", "1-sigma", "1-sigma (%)", "bounds", "unit"});
   for (const FittedParameter& p : r.parameters) {
     std::string bounds = "[";
     bounds.append(Sig(p.lower, 3)).append(", ").append(Sig(p.upper, 3)).append("]");
@@ -506,11 +513,13 @@ std::string ReportMarkdown(const Study& study, const FitSpec& spec, const Hydrau
   md << params.Render() << "\n";
   if (r.parameters.size() > 1) {
     std::vector<std::string> header{"correlation"};
-    for (const FittedParameter& p : r.parameters) header.push_back(HydraulicParameterName(p.parameter));
+    for (const FittedParameter& p : r.parameters)
+      header.push_back(HydraulicParameterName(p.parameter));
     MarkdownTable corr(header);
     for (std::size_t a = 0; a < r.parameters.size(); ++a) {
       std::vector<std::string> row{HydraulicParameterName(r.parameters[a].parameter)};
-      for (std::size_t b = 0; b < r.parameters.size(); ++b) row.push_back(Sig(r.correlation(a, b), 3));
+      for (std::size_t b = 0; b < r.parameters.size(); ++b)
+        row.push_back(Sig(r.correlation(a, b), 3));
       corr.Row(row);
     }
     md << corr.Render() << "\n";
@@ -526,7 +535,8 @@ std::string ReportMarkdown(const Study& study, const FitSpec& spec, const Hydrau
   rows("fit", r.fit_traces);
   rows("holdout", r.holdout_traces);
   md << "RMS residuals (pooled relative: fit " << Sig(100 * r.rms_fit, 3) << " %"
-     << (r.holdout_traces.empty() ? std::string() : ", holdout " + Sig(100 * r.rms_holdout, 3) + " %")
+     << (r.holdout_traces.empty() ? std::string()
+                                  : ", holdout " + Sig(100 * r.rms_holdout, 3) + " %")
      << "):\n\n"
      << res.Render() << "\n";
   if (!warnings.empty()) {
@@ -536,7 +546,8 @@ std::string ReportMarkdown(const Study& study, const FitSpec& spec, const Hydrau
   }
   md << "Ceres: " << r.termination << " after " << r.iterations << " iterations in "
      << Sig(r.solve_time_s, 3) << " s (covariance " << Sig(r.covariance_time_s, 3) << " s).\n\n"
-     << "```\n" << r.brief_report << "\n```\n\n"
+     << "```\n"
+     << r.brief_report << "\n```\n\n"
      << "The fitted parameters as a study section: `fitted_actuator.toml`.\n\n";
   if (plotted) md << "![measured vs fitted](fit.png)\n";
   return md.str();
@@ -568,7 +579,8 @@ nlohmann::json RunFit(const Study& study, const RunContext& ctx) {
   problem.max_iterations = spec.max_iterations;
   problem.num_threads = std::max(1, ctx.jobs);
   problem.stop = [&ctx] { return ctx.Interrupted(); };
-  if (!ctx.quiet) problem.log = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
+  if (!ctx.quiet)
+    problem.log = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
 
   PrepareOutputDirectory(ctx.run_dir);
   const HydraulicFitResult result = FitHydraulics(problem);
@@ -586,16 +598,16 @@ nlohmann::json RunFit(const Study& study, const RunContext& ctx) {
         const SignalFit& f = fits[i].signals[s];
         panels.push_back({csv, std::string(set) + ": " + traces[i].label,
                           std::string(TraceColumnName(f.column)),
-                          !fits[i].diverged && f.rms_error > 0.0});
+                          !fits[i].diverged && f.rms_error > 1e-9 * f.rms_measured});
       }
     }
   };
   plot_data("fit", problem.traces, result.fit_traces);
   plot_data("holdout", problem.holdout, result.holdout_traces);
-  WriteFileAtomically(ctx.run_dir / "fit.gp",
-                      PlotScript(study.meta.name + ": measured vs fitted (" +
-                                     ModeName(spec.mode) + " mode)",
-                                 panels));
+  WriteFileAtomically(
+      ctx.run_dir / "fit.gp",
+      PlotScript(study.meta.name + ": measured vs fitted (" + ModeName(spec.mode) + " mode)",
+                 panels));
   bool plotted = true;
   try {
     RunGnuplot(ctx.run_dir, "fit.gp");
@@ -603,7 +615,8 @@ nlohmann::json RunFit(const Study& study, const RunContext& ctx) {
     plotted = false;
     warnings.push_back(std::string("no fit.png: ") + e.what());
   }
-  WriteFileAtomically(ctx.run_dir / "fitted_actuator.toml", FittedActuatorToml(study, spec, result));
+  WriteFileAtomically(ctx.run_dir / "fitted_actuator.toml",
+                      FittedActuatorToml(study, spec, result));
   WriteFileAtomically(ctx.run_dir / "report.md",
                       ReportMarkdown(study, spec, result, warnings, plotted));
 
@@ -625,7 +638,8 @@ nlohmann::json RunFit(const Study& study, const RunContext& ctx) {
   nlohmann::json correlation = nlohmann::json::array();
   for (Eigen::Index a = 0; a < result.correlation.rows(); ++a) {
     nlohmann::json row = nlohmann::json::array();
-    for (Eigen::Index b = 0; b < result.correlation.cols(); ++b) row.push_back(Finite(result.correlation(a, b)));
+    for (Eigen::Index b = 0; b < result.correlation.cols(); ++b)
+      row.push_back(Finite(result.correlation(a, b)));
     correlation.push_back(row);
   }
   nlohmann::json held = nlohmann::json::object();
@@ -697,11 +711,17 @@ nlohmann::json RunFit(const Study& study, const RunContext& ctx) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   WriteFileAtomically(ctx.run_dir / "summary.json", summary.dump(2) + "\n");
   if (!ctx.quiet) {
-    std::string line = "fit: " + result.termination + " after " + std::to_string(result.iterations) +
-                       " iterations, " + Sig(result.solve_time_s, 3) + " s:";
+    std::string line = "fit: " + result.termination + " after " +
+                       std::to_string(result.iterations) + " iterations, " +
+                       Sig(result.solve_time_s, 3) + " s:";
     for (const FittedParameter& p : result.parameters)
-      line.append(" ").append(HydraulicParameterName(p.parameter)).append(" = ")
-          .append(Sig(p.value, 6)).append(" +- ").append(Sig(p.sigma, 2)).append(";");
+      line.append(" ")
+          .append(HydraulicParameterName(p.parameter))
+          .append(" = ")
+          .append(Sig(p.value, 6))
+          .append(" +- ")
+          .append(Sig(p.sigma, 2))
+          .append(";");
     std::fprintf(stderr, "%s\n", line.c_str());
     for (const std::string& w : warnings) std::fprintf(stderr, "fit: warning: %s\n", w.c_str());
   }

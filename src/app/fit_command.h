@@ -46,14 +46,15 @@
 //   substeps       integer in [1, 1000], default 2: RK4 steps per sample period
 //                  (actuator mode; vehicle mode uses simulation.substeps)
 //   initial_state  "trace" (default) | "rest" (actuator mode): pl(t0) from
-//                  pressure_pa (else force_n / area) and xv(t0) from spool_m (else 0),
-//                  or pl = xv = 0
+//                  pressure_pa (else force_n / area, else 0) and xv(t0) from spool_m
+//                  (else 0), or pl = xv = 0 (a trace that starts at rest, with noise)
 //
 // Writes into ctx.run_dir: summary.json (kind "fit": fitted values, 1-sigma,
 // correlation, RMS residuals on fit and holdout traces, Ceres summary,
 // iterations, time, warnings, version), fit.gp + fit.png (measured against
-// fitted signals, data in fit_<set>_<n>.csv), fitted_actuator.toml (an
-// [actuator] section that LoadStudy reads) and report.md.
+// fitted signals and their difference; data in fit_trace_<n>.csv and
+// holdout_trace_<n>.csv), fitted_actuator.toml (an [actuator] section that
+// LoadStudy reads) and report.md.
 #pragma once
 
 #include <nlohmann/json.hpp>

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "app/catalog.h"
+#include "app/mpi_sweep.h"
 #include "app/run_command.h"
 #include "app/simulate_command.h"
 #include "app/study_error.h"
@@ -70,8 +71,14 @@ int Simulate(const Options& o) {
   return r.outcome.diverged ? kRunFailed : 0;
 }
 
-int Run(const Options& o, bool seed_given) {
+int Run(const Options& o, bool seed_given, const afcis::MpiSession& mpi) {
   const Study study = afcis::LoadStudy(o.study, o.overrides);
+  const bool sweep = study.meta.kind == afcis::StudyKind::kSweep;
+  if (mpi.rank() > 0) {
+    // Workers compute sweep chunks for rank 0; other kinds run on rank 0 alone.
+    if (sweep) afcis::RunSweepWorker(study);
+    return 0;
+  }
   afcis::RunOptions run;
   run.out = o.out;
   run.results_root = o.results;
@@ -80,6 +87,7 @@ int Run(const Options& o, bool seed_given) {
   if (seed_given) run.seed = o.seed;
   run.quiet = o.quiet;
   run.command_line = o.command_line;
+  if (sweep && mpi.size() > 1) run.chunk_runner = afcis::MpiChunkRunner();
   // Ctrl-C: finish the evaluation in progress, keep the best so far, mark the run.
   std::signal(SIGINT, OnInterrupt);
   const afcis::RunSummary r = afcis::RunStudy(study, run, &g_interrupted);
@@ -112,6 +120,7 @@ int Validate(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  const afcis::MpiSession mpi(&argc, &argv);
   CLI::App app{
       "afcis - active force control with input shaping on a hydraulic quarter car.\n"
       "Study files are TOML (see README.md); every number is SI unless its key says otherwise."};
@@ -156,14 +165,16 @@ int main(int argc, char** argv) {
 
   try {
     if (*simulate) return Simulate(o);
-    if (*run) return Run(o, seed->count() > 0);
+    if (*run) return Run(o, seed->count() > 0, mpi);
     if (*list) return List(o);
     if (*validate) return Validate(o);
   } catch (const afcis::StudyError& e) {
     std::fprintf(stderr, "afcis: error: %s\n", e.what());
+    if (mpi.size() > 1) mpi.Abort(kBadInput);
     return kBadInput;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "afcis: run failed: %s\n", e.what());
+    if (mpi.size() > 1) mpi.Abort(kRunFailed);
     return kRunFailed;
   }
   return 0;

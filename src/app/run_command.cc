@@ -100,11 +100,15 @@ RunSummary RunStudy(const Study& study, const RunOptions& options,
     started = previous->started;
     catalog.ReopenRun(run);
   } else {
-    summary.run_id = CompactUtc() + "-" + hash.substr(0, 8);
+    // Unique in the catalogue and, without --out, as a directory name.
+    const std::string base_id = CompactUtc() + "-" + hash.substr(0, 8);
+    summary.run_id = base_id;
+    auto taken = [&] {
+      return catalog.HasRunId(summary.run_id) ||
+             (options.out.empty() && fs::exists(options.results_root / study.meta.name / summary.run_id));
+    };
+    for (int n = 2; taken(); ++n) summary.run_id = base_id + "-" + std::to_string(n);
     dir = options.out.empty() ? options.results_root / study.meta.name / summary.run_id : options.out;
-    for (int n = 2; options.out.empty() && fs::exists(dir); ++n)
-      dir = options.results_root / study.meta.name / (summary.run_id + "-" + std::to_string(n));
-    if (options.out.empty()) summary.run_id = dir.filename().string();
   }
   summary.run_dir = dir;
   PrepareOutputDirectory(dir);

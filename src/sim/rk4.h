@@ -3,25 +3,53 @@
 //   k1 = f(x, zr(t)), k2 = f(x + h/2 k1, zr(t + h/2)), k3 = f(x + h/2 k2, zr(t + h/2)),
 //   k4 = f(x + h k3, zr(t + h)),  x += h/6 (k1 + 2 k2 + 2 k3 + k4).
 // Stages 2 and 3 share their road time, so the caller passes three road heights.
+//
+// Speed: one simulation is a chain of dependent stages, so its cost is the
+// latency of f plus the stage update. The per-component updates are written as
+// straight-line code (ForEachStateIndex): GCC vectorises the equivalent 6-element
+// loops into 2-wide pairs that reload the derivative's scalar stores as vectors,
+// and every failed store-to-load forward lands on that chain (about 30 % slower).
+// The sum k1 + 2 k2 + 2 k3 + k4 is accumulated stage by stage, in the same order.
 #pragma once
+
+#include <utility>
 
 #include "model/quarter_car.h"
 
 namespace afcis {
 
+// f(0), ..., f(kStateSize - 1) as straight-line code.
+template <typename F>
+inline void ForEachStateIndex(F&& f) {
+  [&]<int... i>(std::integer_sequence<int, i...>) {
+    (f(i), ...);
+  }(std::make_integer_sequence<int, kStateSize>{});
+}
+
 template <typename T>
 void Rk4Step(const QuarterCar<T>& plant, State<T>& x, const T& current, double zr_start,
              double zr_mid, double zr_end, double h) {
-  State<T> k1, k2, k3, k4, y;
-  plant.Derivative(x, current, T(zr_start), k1);
-  for (int i = 0; i < kStateSize; ++i) y[i] = x[i] + (0.5 * h) * k1[i];
-  plant.Derivative(y, current, T(zr_mid), k2);
-  for (int i = 0; i < kStateSize; ++i) y[i] = x[i] + (0.5 * h) * k2[i];
-  plant.Derivative(y, current, T(zr_mid), k3);
-  for (int i = 0; i < kStateSize; ++i) y[i] = x[i] + h * k3[i];
-  plant.Derivative(y, current, T(zr_end), k4);
-  for (int i = 0; i < kStateSize; ++i)
-    x[i] += (h / 6.0) * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+  const double half_h = 0.5 * h;
+  const double sixth_h = h / 6.0;
+  const State<T> x0 = x;
+  State<T> k, y, sum;
+  plant.Derivative(x0, current, T(zr_start), k);
+  ForEachStateIndex([&](int i) {
+    sum[i] = k[i];
+    y[i] = x0[i] + half_h * k[i];
+  });
+  plant.Derivative(y, current, T(zr_mid), k);
+  ForEachStateIndex([&](int i) {
+    sum[i] = sum[i] + 2.0 * k[i];
+    y[i] = x0[i] + half_h * k[i];
+  });
+  plant.Derivative(y, current, T(zr_mid), k);
+  ForEachStateIndex([&](int i) {
+    sum[i] = sum[i] + 2.0 * k[i];
+    y[i] = x0[i] + h * k[i];
+  });
+  plant.Derivative(y, current, T(zr_end), k);
+  ForEachStateIndex([&](int i) { x[i] = x0[i] + sixth_h * (sum[i] + k[i]); });
 }
 
 // Advances the plant over one control period in `substeps` RK4 steps.
@@ -43,13 +71,18 @@ class Rk4Stepper {
       Rk4Step(plant_, x, current, zr0, zr_mid, zr_end, h);
       zr0 = zr_end;
     }
+    end_height_ = zr0;
     return nullptr;
   }
+
+  // zr(t1) of the last Advance: the next sample's road height, not evaluated twice.
+  double EndHeight() const { return end_height_; }
 
  private:
   const QuarterCar<T>& plant_;
   const RoadT& road_;
   int substeps_;
+  double end_height_ = 0.0;
 };
 
 }  // namespace afcis

@@ -2,6 +2,8 @@
 // At t_k = k / rate, k = 0..N: read the measurements of x(t_k), compute i_k,
 // log row k, then integrate to t_{k+1} with i_k held. A state that turns
 // non-finite, or |pl| > 10 Ps, stops the run at that sample (diverged).
+// zr(t_{k+1}) comes from the stepper when it has it (the end of its last RK4
+// stage), so a costly road (iso8608: 200 cosines) is not evaluated twice there.
 #pragma once
 
 #include <cmath>
@@ -30,8 +32,19 @@ const char* CheckState(const State<T>& x, double pressure_bound) {
   return nullptr;
 }
 
+// zr(t1) after stepper.Advance(..., t0, t1, ...).
+template <typename Stepper, typename RoadT>
+double RoadHeightAfterAdvance(const Stepper& stepper, const RoadT& road, double t1) {
+  if constexpr (requires { stepper.EndHeight(); }) {
+    return stepper.EndHeight();
+  } else {
+    return road.Height(t1);
+  }
+}
+
 // Stepper: const char* Advance(State<T>&, const T& current, double t0, double t1,
-// double zr_t0), nullptr on success. Observer: callable with const TraceRow<T>&.
+// double zr_t0), nullptr on success; optionally double EndHeight(), zr(t1) of the
+// last Advance. Observer: callable with const TraceRow<T>&.
 template <typename T, typename RoadT, typename Stepper, typename Observer>
 SimulationOutcome RunSampledLoop(const QuarterCar<T>& plant, AfcController<T>& controller,
                                  const RoadT& road, const ImpulseSequence& shaper,
@@ -40,9 +53,9 @@ SimulationOutcome RunSampledLoop(const QuarterCar<T>& plant, AfcController<T>& c
   SimulationOutcome outcome;
   const double pressure_bound = 10.0 * plant.actuator().supply_pressure;
   State<T> x{};
+  double zr = road.Height(0.0);
   for (long k = 0;; ++k) {
     const double t = static_cast<double>(k) / rate;
-    const double zr = road.Height(t);
     const ReferenceSample ref = EvaluateReference(road, shaper, reference, t);
     const T acc = plant.BodyAcceleration(x);
     const T force = plant.ActuatorForce(x);
@@ -61,6 +74,7 @@ SimulationOutcome RunSampledLoop(const QuarterCar<T>& plant, AfcController<T>& c
       outcome.reason = fault;
       break;
     }
+    zr = RoadHeightAfterAdvance(stepper, road, t_next);
   }
   return outcome;
 }
