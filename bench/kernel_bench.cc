@@ -1,16 +1,70 @@
-// Kernel benchmarks (Google Benchmark). Method: each case runs until Google
-// Benchmark's timing is stable; the README quotes the mean of 5 repetitions
-// from `build/bench/afcis_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true`.
+// Kernel benchmarks (Google Benchmark); bench/run_bench.sh runs them, the SciPy
+// peer and bench/summarize.py, and bench/README.md quotes the medians.
+//
+// What each case isolates, on the default study (MODEL.md defaults: pd_afc,
+// 5 cm bump, 5 s at 1000 Hz, RK4 with 2 substeps = 40000 right-hand sides):
+//   RightHandSide          one f(x) with independent inputs (throughput)
+//   RightHandSideChained   one f(x) plus its stage update x + h f, each input the
+//                          previous output: the latency that bounds one simulation
+//   Simulate/*             one simulation: the public streaming path
+//                          (SimulateMetrics), the kernel with metrics whose tables
+//                          are reused, the kernel alone, a stored trace, CVODE, Jet
+//   Batch*                 B lanes in one SimulateBatch; counters give us per simulation
+//   NloptEvaluation        one evaluation of the tune_afcis problem inside Search
+//   Sweep1000              1000 points, ParallelFor over --jobs threads (real time)
+// Counters: rhs_per_sim (right-hand sides per simulation), sim_us (microseconds
+// per simulation, for cases that run several).
+//
+// --afcis_peer_out=DIR writes the default study's parameters and metrics
+// (workbench_metrics.json) and trace (workbench_trace.csv) for
+// bench/peers/quarter_car_peer.py, then runs the benchmarks as usual.
 #include <benchmark/benchmark.h>
 #include <ceres/jet.h>
 
+#include <array>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "objectives/composite_objective.h"
 #include "objectives/simulate_metrics.h"
+#include "objectives/streaming_metrics.h"
+#include "sim/batch_simulator.h"
 #include "sim/simulator.h"
+#include "tuners/nlopt_search.h"
+#include "tuners/parallel_for.h"
 
 namespace afcis {
 namespace {
 
-// One right-hand-side evaluation of the plant with the actuator active.
+long RhsPerSimulation(const SimulationConfig& config) {
+  return config.SampleCount() * config.simulation.substeps * 4;
+}
+
+void SetSimulationCounters(benchmark::State& state, const SimulationConfig& config,
+                           double sims_per_iteration) {
+  state.counters["rhs_per_sim"] = static_cast<double>(RhsPerSimulation(config));
+  // Seconds per simulation, shown in us.
+  state.counters["sim_us"] = benchmark::Counter(
+      sims_per_iteration * 1e-6, benchmark::Counter::kIsIterationInvariantRate |
+                                     benchmark::Counter::kInvert);
+}
+
+// StreamingMetrics for one configuration. SimulateMetrics builds one per run;
+// its constructor computes the Hann window and the DFT tables (3 x 4096 cosines
+// and sines, about 0.3 ms), so a caller that runs many simulations with the same
+// metric context copies a prototype instead: copy-assignment into an object of
+// the same size reuses its storage, and a fresh copy behaves as a fresh object.
+StreamingMetrics MakeStreamingMetrics(const SimulationConfig& config, const Road& road,
+                                      const ImpulseSequence& shaper) {
+  return StreamingMetrics(MakeMetricContext(config, PsdOptions{}, FinalReference(config, road, shaper)),
+                          config.SampleCount() + 1);
+}
+
 void BM_RightHandSide(benchmark::State& state) {
   const QuarterCar<double> plant(VehicleParams{}, ActuatorParams<double>{}, true);
   State<double> x{0.01, 0.1, 0.002, -0.2, 1e6, 1e-4}, dx;
@@ -24,19 +78,112 @@ void BM_RightHandSide(benchmark::State& state) {
 }
 BENCHMARK(BM_RightHandSide);
 
-// The default 5 s study (RK4, 2 substeps, 5001 samples) to streaming metrics, no trace.
+// Euler steps at the RK4 stage length: every f depends on the previous one
+// through x + h f, as the four stages of an RK4 step do.
+void BM_RightHandSideChained(benchmark::State& state) {
+  const QuarterCar<double> plant(VehicleParams{}, ActuatorParams<double>{}, true);
+  State<double> x{0.01, 0.1, 0.002, -0.2, 1e6, 1e-4}, dx;
+  const double h = 2.5e-4;
+  for (auto _ : state) {
+    plant.Derivative(x, 0.01, 0.01, dx);
+    ForEachStateIndex([&](int i) { x[i] = x[i] + h * dx[i]; });
+  }
+  benchmark::DoNotOptimize(x);
+}
+BENCHMARK(BM_RightHandSideChained);
+
+// The default study through the public streaming path, as tuners and sweeps call it.
 void BM_SimulateStreamingMetrics(benchmark::State& state) {
   const SimulationConfig config;
   const Road road = MakeRoad(config.road);
   const ImpulseSequence shaper = DesignShaper(config.shaper);
-  for (auto _ : state) benchmark::DoNotOptimize(SimulateMetrics(config, PsdOptions{}, road, shaper));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(SimulateMetrics(config, PsdOptions{}, road, shaper));
+  SetSimulationCounters(state, config, 1);
 }
 BENCHMARK(BM_SimulateStreamingMetrics)->Unit(benchmark::kMicrosecond);
+
+// The same simulation and metrics, the metric tables built once.
+void BM_SimulateReusedMetrics(benchmark::State& state) {
+  const SimulationConfig config;
+  const Road road = MakeRoad(config.road);
+  const ImpulseSequence shaper = DesignShaper(config.shaper);
+  const StreamingMetrics prototype = MakeStreamingMetrics(config, road, shaper);
+  StreamingMetrics metrics = prototype;
+  for (auto _ : state) {
+    metrics = prototype;
+    Simulate(config, road, shaper, [&](const TraceRow<double>& row) { metrics.Add(row); });
+    benchmark::DoNotOptimize(metrics.Finish());
+  }
+  SetSimulationCounters(state, config, 1);
+}
+BENCHMARK(BM_SimulateReusedMetrics)->Unit(benchmark::kMicrosecond);
+
+// The kernel alone: the observer keeps one sum.
+void BM_SimulateKernelOnly(benchmark::State& state) {
+  const SimulationConfig config;
+  const Road road = MakeRoad(config.road);
+  const ImpulseSequence shaper = DesignShaper(config.shaper);
+  for (auto _ : state) {
+    double sum = 0;
+    Simulate(config, road, shaper, [&](const TraceRow<double>& row) { sum += row.body_acc_mps2; });
+    benchmark::DoNotOptimize(sum);
+  }
+  SetSimulationCounters(state, config, 1);
+}
+BENCHMARK(BM_SimulateKernelOnly)->Unit(benchmark::kMicrosecond);
+
+// Lanes of a sweep: the default study with kp and M' spread over lane index.
+std::vector<SimulationConfig> SweepLanes(int count) {
+  std::vector<SimulationConfig> lanes(count);
+  for (int l = 0; l < count; ++l) {
+    lanes[l].controller.kp = 15000.0 + 1000.0 * l;
+    lanes[l].controller.mass_estimate = 260.0 + 10.0 * l;
+  }
+  return lanes;
+}
+
+// B lanes per SimulateBatch, streaming metrics per lane; `reuse` copies the
+// metric prototype instead of constructing (all lanes share the metric context).
+template <int B>
+void BM_Batch(benchmark::State& state, bool reuse) {
+  const std::vector<SimulationConfig> lanes = SweepLanes(B);
+  const Road road = MakeRoad(lanes[0].road);
+  const std::vector<ImpulseSequence> shapers(B, DesignShaper(lanes[0].shaper));
+  const StreamingMetrics prototype = MakeStreamingMetrics(lanes[0], road, shapers[0]);
+  std::vector<StreamingMetrics> metrics(B, prototype);
+  for (auto _ : state) {
+    for (int l = 0; l < B; ++l)
+      metrics[l] = reuse ? prototype : MakeStreamingMetrics(lanes[l], road, shapers[l]);
+    SimulateBatch<B>(lanes, road, shapers,
+                     [&](int lane, const TraceRow<double>& row) { metrics[lane].Add(row); });
+    for (int l = 0; l < B; ++l) benchmark::DoNotOptimize(metrics[l].Finish());
+  }
+  SetSimulationCounters(state, lanes[0], B);
+}
+
+// The batched kernel alone, as BM_SimulateKernelOnly.
+template <int B>
+void BM_BatchKernelOnly(benchmark::State& state) {
+  const std::vector<SimulationConfig> lanes = SweepLanes(B);
+  const Road road = MakeRoad(lanes[0].road);
+  const std::vector<ImpulseSequence> shapers(B, DesignShaper(lanes[0].shaper));
+  for (auto _ : state) {
+    double sum = 0;
+    SimulateBatch<B>(lanes, road, shapers,
+                     [&](int, const TraceRow<double>& row) { sum += row.body_acc_mps2; });
+    benchmark::DoNotOptimize(sum);
+  }
+  SetSimulationCounters(state, lanes[0], B);
+}
+BENCHMARK_TEMPLATE(BM_BatchKernelOnly, kBatchLanes4)->Unit(benchmark::kMicrosecond);
+BENCHMARK_TEMPLATE(BM_BatchKernelOnly, kBatchLanes8)->Unit(benchmark::kMicrosecond);
 
 // The same simulation storing every row, no metrics.
 void BM_SimulateStoredTrace(benchmark::State& state) {
   const SimulationConfig config;
   for (auto _ : state) benchmark::DoNotOptimize(SimulateTrace(config));
+  SetSimulationCounters(state, config, 1);
 }
 BENCHMARK(BM_SimulateStoredTrace)->Unit(benchmark::kMicrosecond);
 
@@ -44,7 +191,11 @@ BENCHMARK(BM_SimulateStoredTrace)->Unit(benchmark::kMicrosecond);
 void BM_SimulateCvode(benchmark::State& state) {
   SimulationConfig config;
   config.simulation.integrator = Integrator::kCvode;
-  for (auto _ : state) benchmark::DoNotOptimize(SimulateMetrics(config, PsdOptions{}));
+  const Road road = MakeRoad(config.road);
+  const ImpulseSequence shaper = DesignShaper(config.shaper);
+  for (auto _ : state)
+    benchmark::DoNotOptimize(SimulateMetrics(config, PsdOptions{}, road, shaper));
+  SetSimulationCounters(state, config, 1);
 }
 BENCHMARK(BM_SimulateCvode)->Unit(benchmark::kMillisecond);
 
@@ -66,10 +217,199 @@ void BM_SimulateJet5(benchmark::State& state) {
                      [&](const TraceRow<Jet>& r) { sum += r.body_acc_mps2 * r.body_acc_mps2; });
     benchmark::DoNotOptimize(sum);
   }
+  SetSimulationCounters(state, config, 1);
 }
 BENCHMARK(BM_SimulateJet5)->Unit(benchmark::kMicrosecond);
+
+// The tune_afcis study (studies/tune_afcis.toml): AFCIS-4 on a 6 cm bump with the
+// unilateral tyre, rms_body_acc normalised by the passive car, max_susp_defl <= 6 cm;
+// LN_COBYLA over kp, kd (log) M' and the shaper frequency. One iteration is a
+// search of kEvaluations evaluations; sim_us is the time per evaluation.
+void BM_NloptEvaluation(benchmark::State& state) {
+  constexpr long kEvaluations = 40;
+  SimulationConfig config;
+  config.vehicle.tyre_contact = TyreContact::kUnilateral;
+  config.shaper.primary.type = ShaperType::kZvdd;
+  config.road.bump.height = 0.06;
+  ObjectiveSpec spec;
+  spec.terms.push_back({*FindMetric("rms_body_acc"), 1.0});
+  spec.constraints.push_back({*FindMetric("max_susp_defl"), 0.06});
+  const CompositeObjective objective(spec, {{"bump", config}}, PsdOptions{});
+  SearchProblem problem;
+  problem.constraint_count = 1;
+  problem.evaluate = [&](std::span<const double> x) {
+    SimulationConfig c = config;
+    c.controller.kp = x[0];
+    c.controller.kd = x[1];
+    c.controller.mass_estimate = x[2];
+    c.shaper.primary.frequency = x[3];
+    const Evaluation e = objective.Evaluate({c});
+    return ProblemValue{e.objective, e.constraints, e.diverged_scenarios > 0, {}};
+  };
+  const std::vector<SearchVariable> variables{{"controller.kp", 2000, 100000, 20000, true},
+                                              {"controller.kd", 100, 10000, 1000, true},
+                                              {"controller.mass_estimate", 150, 450, 290, false},
+                                              {"shaper.frequency", 0.5, 3.0, 1.32, false}};
+  SearchSettings settings;
+  settings.algorithm = "LN_COBYLA";
+  settings.max_evals = kEvaluations;
+  settings.ftol_rel = 0;
+  settings.xtol_rel = 0;
+  long evaluations = 0;
+  for (auto _ : state) {
+    const SearchResult result = Search(problem, variables, settings);
+    evaluations += static_cast<long>(result.history.size());
+    benchmark::DoNotOptimize(result.best.value.objective);
+  }
+  state.counters["evals_per_search"] =
+      static_cast<double>(evaluations) / static_cast<double>(state.iterations());
+  state.counters["sim_us"] = benchmark::Counter(
+      static_cast<double>(evaluations) * 1e-6,
+      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_NloptEvaluation)->Unit(benchmark::kMillisecond);
+
+// A 1000-point sweep of the default study over a 40 x 25 grid of kp and M',
+// streaming metrics per point, ParallelFor over `jobs` threads as
+// `afcis run --jobs` does. Lanes > 1: consecutive points in SimulateBatch.
+template <int Lanes>
+void RunSweep(int jobs, const std::vector<SimulationConfig>& points, const Road& road,
+              const ImpulseSequence& shaper, std::vector<Metrics>& out) {
+  const long batches = (static_cast<long>(points.size()) + Lanes - 1) / Lanes;
+  ParallelFor(batches, jobs, [&](long b) {
+    const std::size_t begin = static_cast<std::size_t>(b) * Lanes;
+    const std::size_t count = std::min<std::size_t>(Lanes, points.size() - begin);
+    if constexpr (Lanes == 1) {
+      out[begin] = SimulateMetrics(points[begin], PsdOptions{}, road, shaper).metrics;
+    } else {
+      std::vector<StreamingMetrics> metrics;
+      for (std::size_t l = 0; l < count; ++l)
+        metrics.push_back(MakeStreamingMetrics(points[begin + l], road, shaper));
+      const std::vector<ImpulseSequence> shapers(count, shaper);
+      SimulateBatch<Lanes>(std::span(points).subspan(begin, count), road, shapers,
+                           [&](int lane, const TraceRow<double>& row) { metrics[lane].Add(row); });
+      for (std::size_t l = 0; l < count; ++l) out[begin + l] = metrics[l].Finish();
+    }
+  });
+}
+
+template <int Lanes>
+void BM_Sweep1000(benchmark::State& state) {
+  const int jobs = static_cast<int>(state.range(0));
+  std::vector<SimulationConfig> points;
+  for (int i = 0; i < 40; ++i) {
+    for (int j = 0; j < 25; ++j) {
+      SimulationConfig c;
+      c.controller.kp = 5000.0 + 1000.0 * i;
+      c.controller.mass_estimate = 150.0 + 12.5 * j;
+      points.push_back(c);
+    }
+  }
+  const Road road = MakeRoad(points[0].road);
+  const ImpulseSequence shaper = DesignShaper(points[0].shaper);
+  std::vector<Metrics> out(points.size());
+  for (auto _ : state) {
+    RunSweep<Lanes>(jobs, points, road, shaper, out);
+    benchmark::DoNotOptimize(out.data());
+  }
+  SetSimulationCounters(state, points[0], static_cast<double>(points.size()));
+}
+
+// Registered here for readable names (BM_Batch8/StreamingMetrics, ...).
+void RegisterNamedBenchmarks() {
+  benchmark::RegisterBenchmark("BM_Batch4/StreamingMetrics", BM_Batch<kBatchLanes4>, false)
+      ->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("BM_Batch8/StreamingMetrics", BM_Batch<kBatchLanes8>, false)
+      ->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("BM_Batch4/ReusedMetrics", BM_Batch<kBatchLanes4>, true)
+      ->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("BM_Batch8/ReusedMetrics", BM_Batch<kBatchLanes8>, true)
+      ->Unit(benchmark::kMicrosecond);
+  for (int jobs : {1, 2}) {
+    benchmark::RegisterBenchmark("BM_Sweep1000/Scalar", BM_Sweep1000<1>)
+        ->ArgName("jobs")
+        ->Arg(jobs)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
+    benchmark::RegisterBenchmark("BM_Sweep1000/Batch8", BM_Sweep1000<kBatchLanes8>)
+        ->ArgName("jobs")
+        ->Arg(jobs)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
+  }
+}
+
+// Parameters (the ones the peer needs, MODEL.md names), metrics and trace of
+// the default study.
+void WritePeerFiles(const std::filesystem::path& dir) {
+  std::filesystem::create_directories(dir);
+  const SimulationConfig c;
+  const Road road = MakeRoad(c.road);
+  const ImpulseSequence shaper = DesignShaper(c.shaper);
+  const TraceResult trace = SimulateTrace(c);
+  const MetricRun run = SimulateMetrics(c, PsdOptions{}, road, shaper);
+  std::ofstream out(dir / "workbench_metrics.json");
+  out.precision(17);
+  const auto& v = c.vehicle;
+  const auto& a = c.actuator;
+  const auto& k = c.controller;
+  out << "{\n  \"parameters\": {\n"
+      << "    \"ms\": " << v.sprung_mass << ", \"mu\": " << v.unsprung_mass
+      << ", \"ks\": " << v.spring_stiffness << ", \"bs\": " << v.damping
+      << ", \"kt\": " << v.tyre_stiffness << ",\n"
+      << "    \"deflection_limit\": " << v.deflection_limit << ", \"unilateral\": "
+      << (v.tyre_contact == TyreContact::kUnilateral ? "true" : "false") << ",\n"
+      << "    \"alpha\": " << a.alpha << ", \"beta\": " << a.beta << ", \"gamma\": " << a.gamma
+      << ", \"Ps\": " << a.supply_pressure << ", \"A\": " << a.area << ", \"kv\": "
+      << a.valve_gain << ", \"tau\": " << a.valve_time_constant << ", \"current_limit\": "
+      << a.current_limit << ",\n"
+      << "    \"controller\": \""
+      << (k.type == ControllerType::kPdAfc ? "pd_afc" : k.type == ControllerType::kPd ? "pd" : "passive")
+      << "\", \"rate\": " << k.rate << ", \"kp\": " << k.kp << ", \"kd\": " << k.kd
+      << ", \"mass_estimate\": " << k.mass_estimate << ", \"force_gain\": " << k.force_gain
+      << ", \"reference\": \"" << (k.reference == ReferenceType::kRoad ? "road" : "zero")
+      << "\",\n    \"shaper\": \"" << ShaperTypeName(c.shaper.primary.type)
+      << "\", \"shaper_frequency\": " << c.shaper.primary.frequency
+      << ", \"shaper_damping\": " << c.shaper.primary.damping << ",\n"
+      << "    \"road\": \"" << RoadTypeName(c.road.type) << "\", \"bump_height\": "
+      << c.road.bump.height << ", \"bump_start\": " << c.road.bump.start
+      << ", \"bump_length\": " << c.road.bump.length << ",\n"
+      << "    \"duration\": " << c.simulation.duration << ", \"substeps\": "
+      << c.simulation.substeps << ", \"psd_column\": \"" << kTraceColumnNames[PsdOptions{}.column]
+      << "\", \"psd_band_low\": " << PsdOptions{}.band_low << ", \"psd_band_high\": "
+      << PsdOptions{}.band_high << ", \"psd_max_segment\": " << PsdOptions{}.max_segment
+      << "\n  },\n  \"diverged\": " << (run.outcome.diverged ? "true" : "false")
+      << ",\n  \"metrics\": {";
+  for (std::size_t m = 0; m < kMetricTable.size(); ++m)
+    out << (m ? ",\n" : "\n") << "    \"" << kMetricTable[m].name
+        << "\": " << run.metrics.*kMetricTable[m].member;
+  out << "\n  }\n}\n";
+  std::ofstream csv(dir / "workbench_trace.csv");
+  WriteTraceCsv(trace.trace, csv);
+}
 
 }  // namespace
 }  // namespace afcis
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  constexpr std::string_view kPeerFlag = "--afcis_peer_out=";
+  int kept = 1;
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view arg = argv[i];
+    if (arg.starts_with(kPeerFlag)) {
+      afcis::WritePeerFiles(std::string(arg.substr(kPeerFlag.size())));
+    } else {
+      argv[kept++] = argv[i];
+    }
+  }
+  argc = kept;
+#ifdef AFCIS_BENCH_BUILD
+  benchmark::AddCustomContext("afcis_build", AFCIS_BENCH_BUILD);
+#endif
+  afcis::RegisterNamedBenchmarks();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

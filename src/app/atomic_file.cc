@@ -1,5 +1,7 @@
 #include "app/atomic_file.h"
 
+#include "app/study_error.h"
+
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -50,11 +52,16 @@ void WriteFileAtomically(const std::filesystem::path& path, std::string_view con
 }
 
 void PrepareOutputDirectory(const std::filesystem::path& dir) {
+  // An output directory that cannot be made or written is bad input (status 2).
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
-  if (ec) throw std::runtime_error("cannot create output directory " + dir.string() + ": " + ec.message());
+  if (ec)
+    throw StudyError("--out " + dir.string() + ": cannot create the output directory: " + ec.message());
+  if (!std::filesystem::is_directory(dir))
+    throw StudyError("--out " + dir.string() + ": exists and is not a directory");
   if (::access(dir.c_str(), W_OK) != 0)
-    Fail(dir, "write to output directory", errno);
+    throw StudyError("--out " + dir.string() + ": the output directory is not writable: " +
+                     std::strerror(errno));
 }
 
 }  // namespace afcis

@@ -10,7 +10,8 @@ namespace afcis {
 // Throws std::runtime_error naming the path and the system error.
 void WriteFileAtomically(const std::filesystem::path& path, std::string_view content);
 
-// Creates `dir` (and parents) and checks that a file can be written there.
+// Creates `dir` (and parents) and checks that a file can be written there;
+// throws StudyError (bad input) when it cannot.
 void PrepareOutputDirectory(const std::filesystem::path& dir);
 
 }  // namespace afcis

@@ -423,28 +423,38 @@ struct Panel {
   bool residual = true;  // draw fitted - measured (not when it is below the CSV's precision)
 };
 
+// One panel per trace and signal (measured grey, fitted red) with, below it,
+// a strip of fitted - measured on its own scale.
 std::string PlotScript(const std::string& title, const std::vector<Panel>& panels) {
+  constexpr int kTitle = 40, kMain = 240, kStrip = 150;  // pixels
+  int total = kTitle;
+  for (const Panel& p : panels) total += kMain + (p.residual ? kStrip : 0);
   std::ostringstream gp;
-  const int height = 80 + 260 * static_cast<int>(panels.size());
   gp << "# Measured against fitted signals: redraw with `gnuplot fit.gp`\n"
-     << "set terminal pngcairo size 1200," << height << " font ',10' noenhanced\n"
+     << "set terminal pngcairo size 1200," << total << " font ',10' noenhanced\n"
      << "set output 'fit.png'\n"
      << "set datafile separator ','\n"
      << "set datafile missing 'NaN'\n"
      << "set key top right\nset grid\nset xlabel 'time (s)'\n"
-     << "set y2tics\nset y2label 'fitted - measured'\nset ytics nomirror\n"
-     << "set multiplot layout " << panels.size() << ",1 title " << GnuplotQuote(title) << "\n";
+     << "set multiplot title " << GnuplotQuote(title) << "\n";
+  int top = kTitle;  // pixels from the top already used
+  auto place = [&](int height) {
+    gp << "set origin 0," << static_cast<double>(total - top - height) / total << "\nset size 1,"
+       << static_cast<double>(height) / total << "\n";
+    top += height;
+  };
   for (const Panel& p : panels) {
+    place(kMain);
     gp << "set title " << GnuplotQuote(p.title) << "\nset ylabel " << GnuplotQuote(p.signal)
        << "\nplot " << GnuplotQuote(p.csv) << " using 'time_s':'" << p.signal
        << "_measured' with lines lc rgb '#888888' lw 1 title 'measured', \\\n     "
        << GnuplotQuote(p.csv) << " using 'time_s':'" << p.signal
-       << "_fitted' with lines lc rgb '#cc0000' lw 1.5 title 'fitted'";
-    if (p.residual)
-      gp << ", \\\n     " << GnuplotQuote(p.csv) << " using 'time_s':(column('" << p.signal
-         << "_fitted') - column('" << p.signal << "_measured')) axes x1y2 with lines lc rgb "
-         << "'#3366cc' lw 0.5 title 'fitted - measured (right axis)'";
-    gp << "\n";
+       << "_fitted' with lines lc rgb '#cc0000' lw 1.5 title 'fitted'\n";
+    if (!p.residual) continue;
+    place(kStrip);
+    gp << "unset title\nset ylabel 'fitted - measured'\nplot " << GnuplotQuote(p.csv)
+       << " using 'time_s':(column('" << p.signal << "_fitted') - column('" << p.signal
+       << "_measured')) with lines lc rgb '#3366cc' lw 0.5 notitle\n";
   }
   gp << "unset multiplot\n";
   return gp.str();

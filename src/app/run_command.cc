@@ -11,7 +11,10 @@
 #include "app/run_context.h"
 #include "app/simulate_command.h"
 #include "app/study_error.h"
+#include "app/study_variants.h"
 #include "app/summary_json.h"
+#include "app/sweep_spec.h"
+#include "app/tune_spec.h"
 #include "app/sweep_command.h"
 #include "app/tune_command.h"
 
@@ -76,8 +79,28 @@ std::string StudyHash(const Study& study) {
   return buf;
 }
 
+namespace {
+
+// Reads the kind's own sections, so that bad input is reported before any
+// directory or catalogue row is made.
+void CheckKindSections(const Study& study) {
+  switch (study.meta.kind) {
+    case StudyKind::kCompare:
+      if (ReadNamedStudies(study, "variants").empty())
+        throw StudyError(study.source.string() + ": kind = \"compare\" needs [[variants]] tables (name + overrides)");
+      break;
+    case StudyKind::kTune: ReadTuneSpec(study); break;
+    case StudyKind::kSweep: ReadSweepSpec(study); break;
+    case StudyKind::kSimulate:
+    case StudyKind::kFit: break;
+  }
+}
+
+}  // namespace
+
 RunSummary RunStudy(const Study& study, const RunOptions& options,
                     const std::atomic<bool>* interrupted) {
+  CheckKindSections(study);
   const std::string hash = StudyHash(study);
   const std::uint64_t seed = EffectiveSeed(study, options);
   const fs::path catalog_file = options.results_root / "catalog.sqlite";

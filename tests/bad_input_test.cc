@@ -1,0 +1,167 @@
+// The bad-input catalogue: hostile study files, overrides and data files
+// through the real binary. Each must exit with status 2 and a message naming
+// the place and what is allowed, write nothing outside its output directory
+// and leave no summary.json behind.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace afcis {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct BadInput {
+  const char* name;
+  std::string study;                                    // study.toml contents
+  std::vector<std::pair<std::string, std::string>> files;  // extra files next to it
+  std::string args;                                     // after the study path
+  std::vector<std::string> expect;                      // fragments of the message
+};
+
+const std::string kHead = "[study]\nname = \"hostile\"\n";
+const std::string kCsvRoad = "[road]\ntype = \"csv\"\npath = \"road.csv\"\n";
+const std::string kTune =
+    "[study]\nname = \"hostile\"\nkind = \"tune\"\n[tune]\nalgorithm = \"LN_BOBYQA\"\nmax_evals = 5\n";
+const std::string kSweep = "[study]\nname = \"hostile\"\nkind = \"sweep\"\n[sweep]\nmethod = \"grid\"\n";
+
+std::string LongLine() { return "time_s,road_m\n0," + std::string(1100000, '1') + "\n1,0\n"; }
+
+std::vector<BadInput> Catalogue() {
+  return {
+      {"wrong type", kHead + "[controller]\nkp = \"stiff\"\n", {}, "", {"study.toml:4", "controller.kp", "number"}},
+      {"negative mass", kHead + "[vehicle]\nsprung_mass = -290.0\n", {}, "", {"study.toml:4", "vehicle.sprung_mass = -290", "> 0 kg"}},
+      {"zero wheel mass", kHead + "[vehicle]\nunsprung_mass = 0.0\n", {}, "", {"vehicle.unsprung_mass = 0", "> 0"}},
+      {"zero spring", kHead + "[vehicle]\nspring_stiffness = 0\n", {}, "", {"vehicle.spring_stiffness", "> 0 N/m"}},
+      {"negative tyre", kHead + "[vehicle]\ntyre_stiffness = -1.0\n", {}, "", {"vehicle.tyre_stiffness", "N/m"}},
+      {"zero rate", kHead + "[controller]\nrate = 0.0\n", {}, "", {"controller.rate = 0", "> 0 Hz"}},
+      {"negative rate", kHead + "[controller]\nrate = -5.0\n", {}, "", {"controller.rate = -5", "> 0 Hz"}},
+      {"zero duration", kHead + "[simulation]\nduration = 0.0\n", {}, "", {"simulation.duration = 0", "> 0 s"}},
+      {"negative duration", kHead + "[simulation]\nduration = -1.0\n", {}, "", {"simulation.duration", "> 0 s"}},
+      {"NaN", kHead + "[controller]\nkp = nan\n", {}, "", {"controller.kp", "nan"}},
+      {"Inf", kHead + "[controller]\nkd = inf\n", {}, "", {"controller.kd", "inf"}},
+      {"negative Inf", kHead + "[actuator]\nalpha = -inf\n", {}, "", {"actuator.alpha"}},
+      {"shaper damping 1", kHead + "[shaper]\ntype = \"zv\"\ndamping = 1.0\n", {}, "", {"shaper.damping = 1", "< 1"}},
+      {"shaper damping above 1", kHead + "[shaper]\ntype = \"zv\"\ndamping = 1.5\n", {}, "", {"shaper.damping"}},
+      {"frequency above Nyquist", kHead + "[shaper]\ntype = \"zv\"\nfrequency = 600.0\n", {}, "", {"shaper.frequency = 600", "Nyquist"}},
+      {"substeps zero", kHead + "[simulation]\nsubsteps = 0\n", {}, "", {"simulation.substeps = 0", "must be >= 1"}},
+      {"substeps not integer", kHead + "[simulation]\nsubsteps = 2.5\n", {}, "", {"simulation.substeps", "integer"}},
+      {"trace too large", kHead + "[simulation]\nduration = 100000.0\n", {}, "", {"simulation.duration", "rows", "50000000"}},
+      {"unknown key", kHead + "[controller]\nkq = 5.0\n", {}, "", {"controller.kq", "unknown key", "kp"}},
+      {"unknown section", kHead + "[controler]\nkp = 5.0\n", {}, "", {"controler", "unknown section"}},
+      {"duplicate key", kHead + "[controller]\nkp = 1.0\nkp = 2.0\n", {}, "", {"study.toml:5", "kp"}},
+      {"malformed TOML", kHead + "[controller\nkp = 1.0\n", {}, "", {"study.toml:3"}},
+      {"set on a missing key", kHead, {}, "--set controller.nope=1", {"controller.nope", "no such key"}},
+      {"set without equals", kHead, {}, "--set controller.kp", {"controller.kp", "key=value"}},
+      {"set out of range", kHead, {}, "--set controller.rate=-1", {"--set controller.rate=-1", "> 0 Hz"}},
+      {"unknown shaper", kHead + "[shaper]\ntype = \"zzv\"\n", {}, "", {"shaper.type", "\"zvdd\""}},
+      {"zvdn order zero", kHead + "[shaper]\ntype = \"zvdn\"\norder = 0\n", {}, "", {"shaper.order = 0", "must be >= 1"}},
+      {"ei tolerance 1", kHead + "[shaper]\ntype = \"ei\"\ntolerance = 1.0\n", {}, "", {"shaper.tolerance", "< 1"}},
+      {"unknown road", kHead + "[road]\ntype = \"cobbles\"\n", {}, "", {"road.type", "\"iso8608\""}},
+      {"road key for another type", kHead + "[road]\ntype = \"bump\"\namplitude = 0.01\n", {}, "", {"road.amplitude", "does not apply"}},
+      {"road class", kHead + "[road]\ntype = \"iso8608\"\nclass = \"Z\"\n", {}, "", {"road.class", "\"H\""}},
+      {"unknown integrator", kHead + "[simulation]\nintegrator = \"euler\"\n", {}, "", {"simulation.integrator", "\"cvode\""}},
+      {"unknown contact", kHead + "[vehicle]\ntyre_contact = \"sticky\"\n", {}, "", {"vehicle.tyre_contact", "\"unilateral\""}},
+      {"PSD band above Nyquist", kHead + "[controller]\nrate = 100.0\n[metrics]\npsd_band_high = 80.0\n", {}, "", {"metrics.psd_band_high", "rate"}},
+      {"name with ../", "[study]\nname = \"../escape\"\n", {}, "", {"study.name", "../escape"}},
+      {"name with slash", "[study]\nname = \"a/b\"\n", {}, "", {"study.name", "a/b"}},
+      {"csv road missing", kHead + kCsvRoad, {}, "", {"road.csv"}},
+      {"csv non-increasing time", kHead + kCsvRoad, {{"road.csv", "time_s,road_m\n0,0\n0.2,0.01\n0.1,0\n"}}, "", {"road.csv:4", "increasing"}},
+      {"csv empty cell", kHead + kCsvRoad, {{"road.csv", "time_s,road_m\n0,0\n0.1,\n0.2,0\n"}}, "", {"road.csv:3", "empty"}},
+      {"csv BOM", kHead + kCsvRoad, {{"road.csv", "\xEF\xBB\xBFtime_s,road_m\n0,0\n1,0\n"}}, "", {"road.csv", "byte-order mark"}},
+      {"csv NaN cell", kHead + kCsvRoad, {{"road.csv", "time_s,road_m\n0,0\n0.1,nan\n0.2,0\n"}}, "", {"road.csv:3", "NaN"}},
+      {"csv one row", kHead + kCsvRoad, {{"road.csv", "time_s,road_m\n0,0\n"}}, "", {"road.csv", "2"}},
+      {"csv line over 1 MB", kHead + kCsvRoad, {{"road.csv", LongLine()}}, "", {"road.csv:2", "MiB"}},
+      {"csv missing column", kHead + kCsvRoad, {{"road.csv", "t,z\n0,0\n1,0\n"}}, "", {"road.csv", "time_s"}},
+      {"tune path missing", kTune + "[[tune.variables]]\npath = \"controller.nope\"\nlower = 0.0\nupper = 1.0\n", {}, "", {"study.toml:8", "controller.nope", "numeric study key"}},
+      {"tune lower above upper", kTune + "[[tune.variables]]\npath = \"controller.kp\"\nlower = 5.0\nupper = 1.0\n", {}, "", {"tune.variables[0].upper", "> lower"}},
+      {"unknown NLopt algorithm", kTune + "[[tune.variables]]\npath = \"controller.kp\"\nlower = 1.0\nupper = 5.0\n", {}, "--set tune.algorithm=LN_NOPE", {"LN_NOPE", "LN_BOBYQA"}},
+      {"tune max_evals zero", kTune + "[[tune.variables]]\npath = \"controller.kp\"\nlower = 1.0\nupper = 5.0\n", {}, "--set tune.max_evals=0", {"tune.max_evals", "[1,"}},
+      {"tune bound outside key range", kTune + "[[tune.variables]]\npath = \"controller.rate\"\nlower = -1.0\nupper = 5.0\n", {}, "", {"tune.variables[0].lower", "controller.rate"}},
+      {"constraint metric unknown", kTune + "[[tune.variables]]\npath = \"controller.kp\"\nlower = 1.0\nupper = 5.0\n[[constraints]]\nmetric = \"comfort\"\nmax = 1.0\n", {}, "", {"constraints[0].metric", "max_susp_defl"}},
+      {"objective weight negative", kTune + "[[tune.variables]]\npath = \"controller.kp\"\nlower = 1.0\nupper = 5.0\n[objective]\nweights = { vdv = -1.0 }\n", {}, "", {"objective.weights.vdv", "[0,"}},
+      {"sweep path missing", kSweep + "[[sweep.variables]]\npath = \"shaper.nope\"\nlower = 0.0\nupper = 1.0\n", {}, "", {"shaper.nope"}},
+      {"sweep grid count zero", kSweep + "[[sweep.variables]]\npath = \"controller.kp\"\nlower = 1.0\nupper = 2.0\ncount = 0\n", {}, "", {"sweep.variables[0].count", "[1,"}},
+      {"sweep categorical value", kSweep + "[[sweep.variables]]\npath = \"shaper.type\"\nvalues = [\"zv\", \"zvx\"]\n", {}, "", {"zvx", "\"zvdd\""}},
+      {"compare without variants", "[study]\nname = \"hostile\"\nkind = \"compare\"\n", {}, "", {"[[variants]]"}},
+      {"variant with bad value", "[study]\nname = \"hostile\"\nkind = \"compare\"\n[[variants]]\nname = \"x\"\n\"controller.kp\" = -4.0\n", {}, "", {"variants[0]", "controller.kp"}},
+      {"unwritable output", kHead, {}, "--out /proc/afcis_cannot", {"/proc/afcis_cannot", "output directory"}},
+      {"output is a file", kHead, {{"a_file", "x"}}, "--out {dir}/a_file", {"a_file", "output directory", "Not a directory"}},
+  };
+}
+
+std::string RunCommand(const std::string& command, int* status) {
+  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf;
+  while (std::fgets(buf.data(), buf.size(), pipe)) out += buf.data();
+  const int s = pclose(pipe);
+  *status = WIFEXITED(s) ? WEXITSTATUS(s) : -1;
+  return out;
+}
+
+std::vector<fs::path> Listing(const fs::path& dir) {
+  std::vector<fs::path> files;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+TEST(BadInput, EveryHostileInputExitsWithTwoAndSaysWhereAndWhat) {
+  const std::vector<BadInput> cases = Catalogue();
+  ASSERT_GE(cases.size(), 40u);
+  const fs::path root = fs::temp_directory_path() / ("afcis_bad_" + std::to_string(::getpid()));
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const BadInput& c = cases[i];
+    const fs::path dir = root / std::to_string(i);
+    fs::create_directories(dir);
+    std::ofstream(dir / "study.toml") << c.study;
+    for (const auto& [name, text] : c.files) std::ofstream(dir / name, std::ios::binary) << text;
+    const std::vector<fs::path> before = Listing(dir);
+    std::string args = c.args;
+    if (const auto at = args.find("{dir}"); at != std::string::npos) args.replace(at, 5, dir.string());
+    if (args.find("--out") == std::string::npos) args += " --out " + (dir / "out").string();
+    int status = 0;
+    const std::string out = RunCommand(std::string(AFCIS_BINARY) + " run " + (dir / "study.toml").string() +
+                                    " --results " + (dir / "results").string() + " " + args,
+                                &status);
+    EXPECT_EQ(status, 2) << c.name << ": " << out;
+    for (const std::string& fragment : c.expect)
+      EXPECT_NE(out.find(fragment), std::string::npos) << c.name << ": no \"" << fragment << "\" in " << out;
+    EXPECT_NE(out.find("afcis: error: "), std::string::npos) << c.name;
+    EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << c.name << ": one line, got " << out;
+    // Nothing written: no run directory, no summary, no catalogue row.
+    EXPECT_FALSE(fs::exists(dir / "out" / "summary.json")) << c.name;
+    const std::vector<fs::path> after = Listing(dir);
+    for (const fs::path& p : after)
+      EXPECT_TRUE(std::find(before.begin(), before.end(), p) != before.end() ||
+                  p.string().find((dir / "out").string()) == 0 ||
+                  p.string().find((dir / "results").string()) == 0)
+          << c.name << ": wrote " << p;
+  }
+  fs::remove_all(root);
+}
+
+TEST(BadInput, CrlfLineEndsAreReadNotRejected) {
+  // CRLF is a common, harmless form of a CSV: accepted and read as LF.
+  const fs::path dir = fs::temp_directory_path() / ("afcis_crlf_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / "study.toml") << kHead + kCsvRoad;
+  std::ofstream(dir / "road.csv", std::ios::binary) << "time_s,road_m\r\n0,0\r\n0.5,0\r\n0.6,0.02\r\n0.7,0\r\n";
+  int status = 0;
+  const std::string out = RunCommand(std::string(AFCIS_BINARY) + " simulate " + (dir / "study.toml").string() +
+                                  " --out " + (dir / "o").string(), &status);
+  EXPECT_EQ(status, 0) << out;
+  EXPECT_TRUE(fs::exists(dir / "o/summary.json"));
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace afcis
