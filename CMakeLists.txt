@@ -13,6 +13,7 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 option(AFCIS_NATIVE "Compile for this machine's CPU (-march=native)" OFF)
 option(AFCIS_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(AFCIS_BUILD_BENCH "Build the Google Benchmark suite" ON)
+option(AFCIS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(AFCIS_WITH_MPI "Spread sweeps over MPI ranks (OpenMPI) when MPI is found" ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -34,6 +35,11 @@ add_library(afcis_warnings INTERFACE)
 target_compile_options(afcis_warnings INTERFACE -Wall -Wextra)
 if(AFCIS_NATIVE)
   target_compile_options(afcis_warnings INTERFACE -march=native)
+endif()
+if(AFCIS_SANITIZE)
+  target_compile_options(afcis_warnings INTERFACE -fsanitize=address,undefined
+    -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  target_link_options(afcis_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 
 # Simulation kernel: model, control, road, sim, signal.

@@ -61,6 +61,8 @@ std::vector<BadInput> Catalogue() {
       {"set on a missing key", kHead, {}, "--set controller.nope=1", {"controller.nope", "no such key"}},
       {"set without equals", kHead, {}, "--set controller.kp", {"controller.kp", "key=value"}},
       {"set out of range", kHead, {}, "--set controller.rate=-1", {"--set controller.rate=-1", "> 0 Hz"}},
+      // Found by tests/fuzz/set_override_fuzz.cc (tests/fuzz/regressions/).
+      {"set with invalid UTF-8", kHead, {}, "--set 'road.type=\"iso8\xCF" "0vch'", {"road.type", "UTF-8"}},
       {"unknown shaper", kHead + "[shaper]\ntype = \"zzv\"\n", {}, "", {"shaper.type", "\"zvdd\""}},
       {"zvdn order zero", kHead + "[shaper]\ntype = \"zvdn\"\norder = 0\n", {}, "", {"shaper.order = 0", "must be >= 1"}},
       {"ei tolerance 1", kHead + "[shaper]\ntype = \"ei\"\ntolerance = 1.0\n", {}, "", {"shaper.tolerance", "< 1"}},

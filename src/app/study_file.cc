@@ -423,6 +423,7 @@ void ApplyOverride(toml::table& document, std::string_view key_equals_value) {
       } catch (const toml::parse_error&) {
       }
     }
+    if (!parsed) throw StudyError(label + ": the value is neither a TOML value nor valid UTF-8 text");
     toml::table* table = &document;
     std::string_view rest = std::string_view(key);
     for (std::size_t next; (next = rest.find('.')) != std::string_view::npos; rest = rest.substr(next + 1))
@@ -444,6 +445,7 @@ void ApplyOverride(toml::table& document, std::string_view key_equals_value) {
   const bool takes_text = spec->kind == KeyKind::kString || spec->kind == KeyKind::kEnum;
   std::optional<toml::table> parsed = parse(raw);
   if (!parsed || (takes_text && !parsed->get("v")->is_string())) parsed = parse(Quote(raw));
+  if (!parsed) throw StudyError(label + ": the value is neither a TOML value nor valid UTF-8 text");
   toml::node& value = *parsed->get("v");
 
   toml::table& section = ChildTable(document, spec->Section(), label);

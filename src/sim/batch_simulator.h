@@ -1,18 +1,19 @@
 // B independent RK4 simulations advanced together, for sweeps and multi-start
 // tuning. One simulation is a chain of dependent RK4 stages, bound by the
 // latency of its right-hand side (the sqrt in dpl/dt); B lanes side by side in
-// structure-of-arrays form fill the pipeline instead, so B runs cost far less
-// than B times one.
+// structure-of-arrays form fill the pipeline instead: each value is a vector of
+// W lanes (the target's widest: 2 on baseline x86-64, 4 with AVX, 8 with
+// AVX-512) and the B / W chunks of a stage are independent chains.
 //
 // Every lane performs the same IEEE operations in the same order as the scalar
 // kernel (QuarterCar::Derivative, Rk4Step, AfcController::Command,
 // RunSampledLoop), so each lane's rows and outcome are bit-for-bit those of
-// Simulate on that lane's configuration; branches become per-lane selects
-// (std::experimental::simd masks), which pick a value and never change one.
-// That needs no contraction of a*b + c into an FMA in either path: the default
-// build targets baseline x86-64, which has no FMA; with AFCIS_NATIVE the
-// compiler contracts (GCC's C++ default is -ffp-contract=fast even with
-// -std=c++20) unless -ffp-contract=off is also given.
+// Simulate on that lane's configuration; the scalar branches become per-lane
+// selects, which pick a value and never change one. That needs the same
+// contraction of a*b + c into FMAs in both paths, i.e. none: the default build
+// targets baseline x86-64, which has no FMA; with AFCIS_NATIVE the compiler
+// contracts (GCC's C++ default is -ffp-contract=fast even with -std=c++20)
+// unless -ffp-contract=off is also given.
 //
 // What lanes share and what they may vary:
 //   shared: the road (the caller passes one Road; the lanes' road sections are
@@ -26,7 +27,7 @@
 // A lane whose state turns non-finite or whose |pl| exceeds 10 Ps stops at that
 // sample, exactly as in the scalar kernel: its outcome records the time and
 // reason, it gets no further rows, and its state is zeroed so that the dead lane
-// cannot slow the others (NaN or denormal arithmetic).
+// computes on ordinary numbers, never on NaN or denormals.
 //
 // Keep in step with the scalar kernel: a parameter added to QuarterCar or
 // AfcController must be added here too; batch_simulator_test checks every lane
@@ -35,7 +36,9 @@
 
 #include <algorithm>
 #include <array>
-#include <experimental/simd>
+#include <bit>
+#include <cmath>
+#include <cstdint>
 #include <limits>
 #include <optional>
 #include <span>
@@ -47,9 +50,13 @@
 #include "sim/sampled_loop.h"
 #include "sim/simulation_config.h"
 
+#if defined(__SSE2__)
+#include <immintrin.h>
+#endif
+
 namespace afcis {
 
-// Lane counts the benchmarks and tests use; any B >= 1 works.
+// Lane counts the benchmarks and tests use; B may be any multiple of 2.
 inline constexpr int kBatchLanes4 = 4;
 inline constexpr int kBatchLanes8 = 8;
 
@@ -64,248 +71,340 @@ std::optional<std::string> BatchIncompatibility(const SimulationConfig& first,
 
 namespace batch_internal {
 
-template <int B>
-using Lanes = std::experimental::fixed_size_simd<double, B>;
-template <int B>
-using LaneMask = typename Lanes<B>::mask_type;
-template <int B>
-using BatchState = std::array<Lanes<B>, kStateSize>;
+// The widest double vector of the target: 8 lanes with AVX-512, 4 with AVX,
+// otherwise 2 (SSE2 is baseline x86-64; elsewhere the compiler splits it).
+#if defined(__AVX512F__)
+inline constexpr int kNativeLanes = 8;
+#elif defined(__AVX__)
+inline constexpr int kNativeLanes = 4;
+#else
+inline constexpr int kNativeLanes = 2;
+#endif
 
-// Lane l of v.
-template <int B>
-Lanes<B> Gather(std::span<const SimulationConfig> lanes, double (*get)(const SimulationConfig&)) {
-  Lanes<B> v;
-  for (int l = 0; l < B; ++l)
-    v[l] = get(lanes[l < static_cast<int>(lanes.size()) ? l : 0]);
+// W lanes of double (GCC/Clang vector extension: +, -, *, comparisons and ?:
+// act lane by lane with the scalar IEEE semantics) and the comparison result.
+template <int W>
+struct VectorTypes;
+template <>
+struct VectorTypes<2> {
+  typedef double Value __attribute__((vector_size(16)));
+  typedef std::int64_t Mask __attribute__((vector_size(16)));
+};
+template <>
+struct VectorTypes<4> {
+  typedef double Value __attribute__((vector_size(32)));
+  typedef std::int64_t Mask __attribute__((vector_size(32)));
+};
+template <>
+struct VectorTypes<8> {
+  typedef double Value __attribute__((vector_size(64)));
+  typedef std::int64_t Mask __attribute__((vector_size(64)));
+};
+template <int W>
+using Vec = typename VectorTypes<W>::Value;
+template <int W>
+using Mask = typename VectorTypes<W>::Mask;
+template <int W>
+using ChunkState = std::array<Vec<W>, kStateSize>;
+
+template <int W>
+Vec<W> Splat(double value) {
+  Vec<W> v{};
+  for (int l = 0; l < W; ++l) v[l] = value;
   return v;
 }
 
-// QuarterCar<double> with every parameter a lane vector.
-template <int B>
-class BatchPlant {
- public:
-  using V = Lanes<B>;
+// |v| by clearing the sign bit, as std::abs.
+template <int W>
+Vec<W> Abs(Vec<W> v) {
+  return (Vec<W>)((Mask<W>)v & std::numeric_limits<std::int64_t>::max());
+}
 
-  BatchPlant(std::span<const SimulationConfig> lanes, bool actuator_present)
-      : actuator_present_(actuator_present) {
-    const auto get = [&](double (*f)(const SimulationConfig&)) { return Gather<B>(lanes, f); };
-    neg_ks_ = get([](const SimulationConfig& c) { return -c.vehicle.spring_stiffness; });
-    bs_ = get([](const SimulationConfig& c) { return c.vehicle.damping; });
-    kt_ = get([](const SimulationConfig& c) { return c.vehicle.tyre_stiffness; });
-    inv_ms_ = get([](const SimulationConfig& c) { return 1.0 / c.vehicle.sprung_mass; });
-    inv_mu_ = get([](const SimulationConfig& c) { return 1.0 / c.vehicle.unsprung_mass; });
-    // A bilateral lane's bound is -inf: ft < -inf never holds, so it is never clipped.
-    min_tyre_force_ = get([](const SimulationConfig& c) {
-      return c.vehicle.tyre_contact == TyreContact::kUnilateral
-                 ? -c.vehicle.StaticLoad()
-                 : -std::numeric_limits<double>::infinity();
-    });
-    area_ = get([](const SimulationConfig& c) { return c.actuator.area; });
-    supply_pressure_ = get([](const SimulationConfig& c) { return c.actuator.supply_pressure; });
-    neg_beta_ = get([](const SimulationConfig& c) { return -c.actuator.beta; });
-    alpha_area_ = get([](const SimulationConfig& c) { return c.actuator.alpha * c.actuator.area; });
-    gamma_ = get([](const SimulationConfig& c) { return c.actuator.gamma; });
-    valve_gain_ = get([](const SimulationConfig& c) { return c.actuator.valve_gain; });
-    inv_tau_ = get([](const SimulationConfig& c) { return 1.0 / c.actuator.valve_time_constant; });
-    pressure_bound_ =
-        get([](const SimulationConfig& c) { return 10.0 * c.actuator.supply_pressure; });
-  }
+// Correctly rounded per lane, as std::sqrt; the intrinsics avoid the errno
+// check that keeps the compiler from vectorising std::sqrt.
+template <int W>
+Vec<W> Sqrt(Vec<W> v) {
+#if defined(__AVX512F__)
+  if constexpr (W == 8) return std::bit_cast<Vec<W>>(_mm512_sqrt_pd(std::bit_cast<__m512d>(v)));
+#endif
+#if defined(__AVX__)
+  if constexpr (W == 4) return std::bit_cast<Vec<W>>(_mm256_sqrt_pd(std::bit_cast<__m256d>(v)));
+#endif
+#if defined(__SSE2__)
+  if constexpr (W == 2) return std::bit_cast<Vec<W>>(_mm_sqrt_pd(std::bit_cast<__m128d>(v)));
+#endif
+  Vec<W> r{};
+  for (int l = 0; l < W; ++l) r[l] = std::sqrt(v[l]);
+  return r;
+}
 
-  V ActuatorForce(const BatchState<B>& x) const {
-    return actuator_present_ ? V(area_ * x[kPl]) : V(0.0);
-  }
-  V SuspensionForce(const BatchState<B>& x) const {
-    return neg_ks_ * (x[kZs] - x[kZu]) - bs_ * (x[kVs] - x[kVu]);
-  }
-  V BodyAcceleration(const BatchState<B>& x) const {
-    return (SuspensionForce(x) + ActuatorForce(x)) * inv_ms_;
-  }
+template <int W>
+bool AnyLane(Mask<W> m) {
+  for (int l = 0; l < W; ++l)
+    if (m[l]) return true;
+  return false;
+}
 
-  void Derivative(const BatchState<B>& x, const V& current, double zr, BatchState<B>& dx) const {
-    namespace stdx = std::experimental;
-    const V fa = ActuatorForce(x);
-    const V fsd = SuspensionForce(x);
-    V ft = kt_ * (V(zr) - x[kZu]);
-    stdx::where(ft < min_tyre_force_, ft) = min_tyre_force_;
-    dx[kZs] = x[kVs];
-    dx[kVs] = (fsd + fa) * inv_ms_;
-    dx[kZu] = x[kVu];
-    dx[kVu] = (ft - fsd - fa) * inv_mu_;
-    if (!actuator_present_) {
-      dx[kPl] = V(0.0);
-      dx[kXv] = V(0.0);
-      return;
-    }
-    const V xv = x[kXv];
-    const V pl = x[kPl];
-    V sign(0.0);
-    stdx::where(xv > 0.0, sign) = V(1.0);
-    stdx::where(xv < 0.0, sign) = V(-1.0);
-    const V d = supply_pressure_ - sign * pl;
-    // sqrt(-d) = sqrt(|d|) for d < 0; d = 0 or NaN leaves 0, as the scalar branches do.
-    const V root = stdx::sqrt(stdx::abs(d));
-    V orifice(0.0);
-    stdx::where(d > 0.0, orifice) = root;
-    stdx::where(d < 0.0, orifice) = -root;
-    dx[kPl] = neg_beta_ * pl - alpha_area_ * (x[kVs] - x[kVu]) + gamma_ * xv * orifice;
-    dx[kXv] = (valve_gain_ * current - xv) * inv_tau_;
-  }
-
-  // Lanes whose state is non-finite, and lanes with |pl| > 10 Ps.
-  LaneMask<B> NonFinite(const BatchState<B>& x) const {
-    LaneMask<B> bad(false);
-    for (const V& v : x) bad = bad || !std::experimental::isfinite(v);
-    return bad;
-  }
-  LaneMask<B> OverPressure(const BatchState<B>& x) const {
-    return std::experimental::abs(x[kPl]) > pressure_bound_;
-  }
-
- private:
-  bool actuator_present_;
-  V neg_ks_, bs_, kt_, inv_ms_, inv_mu_, min_tyre_force_;
-  V area_, supply_pressure_, neg_beta_, alpha_area_, gamma_, valve_gain_, inv_tau_;
-  V pressure_bound_;
+// QuarterCar<double> parameters of W lanes (negations and reciprocals as the
+// scalar kernel forms them).
+template <int W>
+struct ChunkPlant {
+  Vec<W> neg_ks, bs, kt, inv_ms, inv_mu, min_tyre_force;
+  Vec<W> area, supply_pressure, neg_beta, alpha_area, gamma, valve_gain, inv_tau;
+  Vec<W> pressure_bound;
 };
 
-// Rk4Step on every lane.
-template <int B>
-void BatchRk4Step(const BatchPlant<B>& plant, BatchState<B>& x, const Lanes<B>& current,
+// AfcController<double> settings of W lanes (ideal sensors).
+template <int W>
+struct ChunkController {
+  Vec<W> kp, kd, mass_estimate, force_gain, current_limit;
+  Mask<W> afc;
+};
+
+template <int W>
+ChunkPlant<W> MakeChunkPlant(std::span<const SimulationConfig> lanes, int first_lane) {
+  ChunkPlant<W> p;
+  for (int l = 0; l < W; ++l) {
+    const int source = first_lane + l < static_cast<int>(lanes.size()) ? first_lane + l : 0;
+    const VehicleParams& v = lanes[source].vehicle;
+    const ActuatorParams<double>& a = lanes[source].actuator;
+    p.neg_ks[l] = -v.spring_stiffness;
+    p.bs[l] = v.damping;
+    p.kt[l] = v.tyre_stiffness;
+    p.inv_ms[l] = 1.0 / v.sprung_mass;
+    p.inv_mu[l] = 1.0 / v.unsprung_mass;
+    // Bilateral: -inf, so ft < bound never holds and ft is never clipped.
+    p.min_tyre_force[l] = v.tyre_contact == TyreContact::kUnilateral
+                              ? -v.StaticLoad()
+                              : -std::numeric_limits<double>::infinity();
+    p.area[l] = a.area;
+    p.supply_pressure[l] = a.supply_pressure;
+    p.neg_beta[l] = -a.beta;
+    p.alpha_area[l] = a.alpha * a.area;
+    p.gamma[l] = a.gamma;
+    p.valve_gain[l] = a.valve_gain;
+    p.inv_tau[l] = 1.0 / a.valve_time_constant;
+    p.pressure_bound[l] = 10.0 * a.supply_pressure;
+  }
+  return p;
+}
+
+template <int W>
+ChunkController<W> MakeChunkController(std::span<const SimulationConfig> lanes, int first_lane) {
+  ChunkController<W> k;
+  for (int l = 0; l < W; ++l) {
+    const int source = first_lane + l < static_cast<int>(lanes.size()) ? first_lane + l : 0;
+    const ControllerParams& c = lanes[source].controller;
+    k.kp[l] = c.kp;
+    k.kd[l] = c.kd;
+    k.mass_estimate[l] = c.mass_estimate;
+    k.force_gain[l] = c.force_gain;
+    k.current_limit[l] = lanes[source].actuator.current_limit;
+    k.afc[l] = c.type == ControllerType::kPdAfc ? -1 : 0;
+  }
+  return k;
+}
+
+template <int W>
+Vec<W> ActuatorForce(const ChunkPlant<W>& p, bool present, const ChunkState<W>& x) {
+  return present ? p.area * x[kPl] : Vec<W>{};
+}
+template <int W>
+Vec<W> SuspensionForce(const ChunkPlant<W>& p, const ChunkState<W>& x) {
+  return p.neg_ks * (x[kZs] - x[kZu]) - p.bs * (x[kVs] - x[kVu]);
+}
+template <int W>
+Vec<W> BodyAcceleration(const ChunkPlant<W>& p, bool present, const ChunkState<W>& x) {
+  return (SuspensionForce(p, x) + ActuatorForce(p, present, x)) * p.inv_ms;
+}
+
+// QuarterCar::Derivative; its branches become selects. Always inlined: a call
+// per chunk and stage moves every operand through memory (about 25 % slower).
+template <int W>
+[[gnu::always_inline]] inline void Derivative(const ChunkPlant<W>& p, bool present, const ChunkState<W>& x,
+                const Vec<W>& current, double zr, ChunkState<W>& dx) {
+  const Vec<W> zero{};
+  const Vec<W> fa = ActuatorForce(p, present, x);
+  const Vec<W> fsd = SuspensionForce(p, x);
+  Vec<W> ft = p.kt * (zr - x[kZu]);
+  ft = ft < p.min_tyre_force ? p.min_tyre_force : ft;
+  dx[kZs] = x[kVs];
+  dx[kVs] = (fsd + fa) * p.inv_ms;
+  dx[kZu] = x[kVu];
+  dx[kVu] = (ft - fsd - fa) * p.inv_mu;
+  if (!present) {
+    dx[kPl] = zero;
+    dx[kXv] = zero;
+    return;
+  }
+  const Vec<W> xv = x[kXv];
+  const Vec<W> pl = x[kPl];
+  const Vec<W> sign = xv > 0.0 ? Splat<W>(1.0) : (xv < 0.0 ? Splat<W>(-1.0) : zero);
+  const Vec<W> d = p.supply_pressure - sign * pl;
+  // sqrt(-d) = sqrt(|d|) for d < 0; d = 0 or NaN gives 0, as the scalar branches do.
+  const Vec<W> root = Sqrt<W>(Abs<W>(d));
+  const Vec<W> orifice = d > 0.0 ? root : (d < 0.0 ? -root : zero);
+  dx[kPl] = p.neg_beta * pl - p.alpha_area * (x[kVs] - x[kVu]) + p.gamma * xv * orifice;
+  dx[kXv] = (p.valve_gain * current - xv) * p.inv_tau;
+}
+
+// AfcController::Command with ideal sensors, for active lanes.
+template <int W>
+Vec<W> Command(const ChunkController<W>& k, const Vec<W>& r, const Vec<W>& dr,
+               const Vec<W>& body_disp, const Vec<W>& body_vel, const Vec<W>& body_acc,
+               const Vec<W>& force) {
+  const Vec<W> f_pd = k.kp * (r - body_disp) + k.kd * (dr - body_vel);
+  const Vec<W> f_cmd = k.afc ? f_pd + (force - k.mass_estimate * body_acc) : f_pd;
+  Vec<W> current = k.force_gain * (f_cmd - force);
+  current = current > k.current_limit ? k.current_limit : current;
+  current = current < -k.current_limit ? -k.current_limit : current;
+  return current;
+}
+
+// Lanes with a non-finite state component (x - x is 0 exactly when x is finite),
+// and lanes with |pl| above 10 Ps.
+template <int W>
+Mask<W> NonFinite(const ChunkState<W>& x) {
+  Mask<W> bad{};
+  for (const Vec<W>& v : x) bad |= (v - v) != 0.0;
+  return bad;
+}
+template <int W>
+Mask<W> OverPressure(const ChunkPlant<W>& p, const ChunkState<W>& x) {
+  return Abs<W>(x[kPl]) > p.pressure_bound;
+}
+
+// Rk4Step on C chunks of W lanes. Each stage runs over every chunk before the
+// next stage, so the chunks' independent chains overlap in the pipeline.
+template <int W, int C>
+void BatchRk4Step(const std::array<ChunkPlant<W>, C>& plant, bool present,
+                  std::array<ChunkState<W>, C>& x, const std::array<Vec<W>, C>& current,
                   double zr_start, double zr_mid, double zr_end, double h) {
   const double half_h = 0.5 * h;
   const double sixth_h = h / 6.0;
-  const BatchState<B> x0 = x;
-  BatchState<B> k, y, sum;
-  plant.Derivative(x0, current, zr_start, k);
-  for (int i = 0; i < kStateSize; ++i) {
-    sum[i] = k[i];
-    y[i] = x0[i] + half_h * k[i];
+  const std::array<ChunkState<W>, C> x0 = x;
+  std::array<ChunkState<W>, C> k, y, sum;
+  for (int c = 0; c < C; ++c) {
+    Derivative(plant[c], present, x0[c], current[c], zr_start, k[c]);
+    for (int i = 0; i < kStateSize; ++i) {
+      sum[c][i] = k[c][i];
+      y[c][i] = x0[c][i] + half_h * k[c][i];
+    }
   }
-  plant.Derivative(y, current, zr_mid, k);
-  for (int i = 0; i < kStateSize; ++i) {
-    sum[i] = sum[i] + 2.0 * k[i];
-    y[i] = x0[i] + half_h * k[i];
+  for (int c = 0; c < C; ++c) {
+    Derivative(plant[c], present, y[c], current[c], zr_mid, k[c]);
+    for (int i = 0; i < kStateSize; ++i) {
+      sum[c][i] = sum[c][i] + 2.0 * k[c][i];
+      y[c][i] = x0[c][i] + half_h * k[c][i];
+    }
   }
-  plant.Derivative(y, current, zr_mid, k);
-  for (int i = 0; i < kStateSize; ++i) {
-    sum[i] = sum[i] + 2.0 * k[i];
-    y[i] = x0[i] + h * k[i];
+  for (int c = 0; c < C; ++c) {
+    Derivative(plant[c], present, y[c], current[c], zr_mid, k[c]);
+    for (int i = 0; i < kStateSize; ++i) {
+      sum[c][i] = sum[c][i] + 2.0 * k[c][i];
+      y[c][i] = x0[c][i] + h * k[c][i];
+    }
   }
-  plant.Derivative(y, current, zr_end, k);
-  for (int i = 0; i < kStateSize; ++i) x[i] = x0[i] + sixth_h * (sum[i] + k[i]);
+  for (int c = 0; c < C; ++c) {
+    Derivative(plant[c], present, y[c], current[c], zr_end, k[c]);
+    for (int i = 0; i < kStateSize; ++i) x[c][i] = x0[c][i] + sixth_h * (sum[c][i] + k[c][i]);
+  }
 }
-
-// AfcController<double>::Command with ideal sensors, every gain a lane vector.
-template <int B>
-class BatchController {
- public:
-  using V = Lanes<B>;
-
-  explicit BatchController(std::span<const SimulationConfig> lanes) {
-    const auto get = [&](double (*f)(const SimulationConfig&)) { return Gather<B>(lanes, f); };
-    passive_ = lanes[0].controller.type == ControllerType::kPassive;
-    kp_ = get([](const SimulationConfig& c) { return c.controller.kp; });
-    kd_ = get([](const SimulationConfig& c) { return c.controller.kd; });
-    mass_estimate_ = get([](const SimulationConfig& c) { return c.controller.mass_estimate; });
-    force_gain_ = get([](const SimulationConfig& c) { return c.controller.force_gain; });
-    current_limit_ = get([](const SimulationConfig& c) { return c.actuator.current_limit; });
-    afc_ = get([](const SimulationConfig& c) {
-             return c.controller.type == ControllerType::kPdAfc ? 1.0 : 0.0;
-           }) == 1.0;
-  }
-
-  V Command(const V& r, const V& dr, const V& body_disp, const V& body_vel, const V& body_acc,
-            const V& force) const {
-    namespace stdx = std::experimental;
-    if (passive_) return V(0.0);
-    const V f_pd = kp_ * (r - body_disp) + kd_ * (dr - body_vel);
-    V f_cmd = f_pd;
-    stdx::where(afc_, f_cmd) = f_cmd + (force - mass_estimate_ * body_acc);
-    V current = force_gain_ * (f_cmd - force);
-    stdx::where(current > current_limit_, current) = current_limit_;
-    stdx::where(current < -current_limit_, current) = -current_limit_;
-    return current;
-  }
-
- private:
-  bool passive_ = false;
-  V kp_, kd_, mass_estimate_, force_gain_, current_limit_;
-  LaneMask<B> afc_;
-};
 
 void CheckBatch(std::span<const SimulationConfig> lanes, std::span<const ImpulseSequence> shapers,
                 int capacity);
 
+// Lanes with the same reference type and impulse sequence share one evaluation:
+// source[l] is the first such lane.
+template <int B>
+std::array<int, B> ReferenceSources(std::span<const SimulationConfig> lanes,
+                                    std::span<const ImpulseSequence> shapers) {
+  std::array<int, B> source{};
+  for (int l = 0; l < static_cast<int>(lanes.size()); ++l) {
+    source[l] = l;
+    for (int m = 0; m < l; ++m) {
+      const bool same =
+          lanes[m].controller.reference == lanes[l].controller.reference &&
+          std::equal(shapers[m].begin(), shapers[m].end(), shapers[l].begin(), shapers[l].end(),
+                     [](const Impulse& a, const Impulse& b) {
+                       return a.time == b.time && a.amplitude == b.amplitude;
+                     });
+      if (same) {
+        source[l] = m;
+        break;
+      }
+    }
+  }
+  return source;
+}
+
+// RunSampledLoop with an Rk4Stepper, B lanes in C chunks of W.
 template <int B, typename RoadT, typename Observer>
 std::array<SimulationOutcome, B> RunBatch(std::span<const SimulationConfig> lanes,
                                           const RoadT& road,
                                           std::span<const ImpulseSequence> shapers,
                                           Observer& observe) {
-  using V = Lanes<B>;
+  constexpr int W = B < kNativeLanes ? B : kNativeLanes;
+  constexpr int C = B / W;
+  static_assert(W >= 2 && C * W == B, "B: a multiple of 2 lanes");
   const int used = static_cast<int>(lanes.size());
   const SimulationConfig& first = lanes[0];
   const double rate = first.controller.rate;
   const long last_sample = first.SampleCount();
   const int substeps = first.simulation.substeps;
-  const BatchPlant<B> plant(lanes, first.controller.type != ControllerType::kPassive);
-  const BatchController<B> controller(lanes);
-
-  // Lanes with the same impulse sequence and reference type share one evaluation.
-  std::array<int, B> reference_source{};
-  for (int l = 0; l < used; ++l) {
-    reference_source[l] = l;
-    for (int m = 0; m < l; ++m) {
-      if (lanes[m].controller.reference == lanes[l].controller.reference &&
-          shapers[m].size() == shapers[l].size() &&
-          std::equal(shapers[m].begin(), shapers[m].end(), shapers[l].begin(),
-                     [](const Impulse& a, const Impulse& b) {
-                       return a.time == b.time && a.amplitude == b.amplitude;
-                     })) {
-        reference_source[l] = m;
-        break;
-      }
-    }
+  const bool present = first.controller.type != ControllerType::kPassive;
+  std::array<ChunkPlant<W>, C> plant;
+  std::array<ChunkController<W>, C> controller;
+  for (int c = 0; c < C; ++c) {
+    plant[c] = MakeChunkPlant<W>(lanes, c * W);
+    controller[c] = MakeChunkController<W>(lanes, c * W);
   }
+  const std::array<int, B> reference_source = ReferenceSources<B>(lanes, shapers);
 
   std::array<SimulationOutcome, B> outcomes{};
   std::array<bool, B> alive{};
   for (int l = 0; l < used; ++l) alive[l] = true;
   int alive_count = used;
 
-  BatchState<B> x;
-  for (V& v : x) v = V(0.0);
+  std::array<ChunkState<W>, C> x{};
+  std::array<Vec<W>, C> current{};
+  std::array<double, B> ref_position{}, ref_velocity{};
   double zr = road.Height(0.0);
-  alignas(64) std::array<double, B> ref_position{}, ref_velocity{};
-  alignas(64) std::array<std::array<double, B>, kTraceColumns> columns{};
   for (long k = 0;; ++k) {
     const double t = static_cast<double>(k) / rate;
     for (int l = 0; l < used; ++l) {
-      if (reference_source[l] != l) {
-        ref_position[l] = ref_position[reference_source[l]];
-        ref_velocity[l] = ref_velocity[reference_source[l]];
-        continue;
+      const int s = reference_source[l];
+      if (s == l) {
+        const ReferenceSample ref =
+            EvaluateReference(road, shapers[l], lanes[l].controller.reference, t);
+        ref_position[l] = ref.position;
+        ref_velocity[l] = ref.velocity;
+      } else {
+        ref_position[l] = ref_position[s];
+        ref_velocity[l] = ref_velocity[s];
       }
-      const ReferenceSample ref = EvaluateReference(road, shapers[l], lanes[l].controller.reference, t);
-      ref_position[l] = ref.position;
-      ref_velocity[l] = ref.velocity;
     }
-    const V r(ref_position.data(), std::experimental::vector_aligned);
-    const V dr(ref_velocity.data(), std::experimental::vector_aligned);
-    const V acc = plant.BodyAcceleration(x);
-    const V force = plant.ActuatorForce(x);
-    const V current = controller.Command(r, dr, x[kZs], x[kVs], acc, force);
-
-    const V row_values[kTraceColumns] = {
-        V(t),   V(zr),   x[kZs],  x[kVs], x[kZu],           x[kVu],          x[kPl],
-        x[kXv], acc,     force,   current, r,               x[kZs] - x[kZu], x[kZu] - V(zr)};
-    for (int c = 0; c < kTraceColumns; ++c)
-      row_values[c].copy_to(columns[c].data(), std::experimental::vector_aligned);
-    for (int l = 0; l < used; ++l) {
-      if (!alive[l]) continue;
-      const auto col = [&](int c) { return columns[c][l]; };
-      observe(l, TraceRow<double>{col(0), col(1), col(2), col(3), col(4), col(5), col(6), col(7),
-                                  col(8), col(9), col(10), col(11), col(12), col(13)});
-      outcomes[l].rows = k + 1;
+    for (int c = 0; c < C; ++c) {
+      Vec<W> r{}, dr{};
+      for (int l = 0; l < W; ++l) {
+        r[l] = ref_position[c * W + l];
+        dr[l] = ref_velocity[c * W + l];
+      }
+      const ChunkState<W>& xc = x[c];
+      const Vec<W> acc = BodyAcceleration(plant[c], present, xc);
+      const Vec<W> force = ActuatorForce(plant[c], present, xc);
+      current[c] = present ? Command(controller[c], r, dr, xc[kZs], xc[kVs], acc, force)
+                           : Vec<W>{};
+      const Vec<W> susp_defl = xc[kZs] - xc[kZu];
+      const Vec<W> tyre_defl = xc[kZu] - zr;
+      for (int l = 0; l < W; ++l) {
+        const int lane = c * W + l;
+        if (!alive[lane]) continue;
+        observe(lane, TraceRow<double>{t, zr, xc[kZs][l], xc[kVs][l], xc[kZu][l], xc[kVu][l],
+                                       xc[kPl][l], xc[kXv][l], acc[l], force[l], current[c][l],
+                                       r[l], susp_defl[l], tyre_defl[l]});
+        outcomes[lane].rows = k + 1;
+      }
     }
     if (k == last_sample) break;
 
@@ -316,23 +415,25 @@ std::array<SimulationOutcome, B> RunBatch(std::span<const SimulationConfig> lane
       const double ts = t + j * h;
       const double zr_mid = road.Height(ts + 0.5 * h);
       const double zr_end = road.Height(j + 1 == substeps ? t_next : ts + h);
-      BatchRk4Step(plant, x, current, zr0, zr_mid, zr_end, h);
+      BatchRk4Step<W, C>(plant, present, x, current, zr0, zr_mid, zr_end, h);
       zr0 = zr_end;
     }
-    const LaneMask<B> non_finite = plant.NonFinite(x);
-    const LaneMask<B> over_pressure = plant.OverPressure(x);
-    if (std::experimental::any_of(non_finite || over_pressure)) {
-      for (int l = 0; l < used; ++l) {
-        if (!alive[l] || !(non_finite[l] || over_pressure[l])) continue;
-        outcomes[l].diverged = true;
-        outcomes[l].divergence_time = t_next;
-        outcomes[l].reason = non_finite[l] ? "non-finite state" : "|pl| > 10 Ps";
-        alive[l] = false;
+    for (int c = 0; c < C; ++c) {
+      const Mask<W> non_finite = NonFinite<W>(x[c]);
+      const Mask<W> stopped = non_finite | OverPressure<W>(plant[c], x[c]);
+      if (!AnyLane<W>(stopped)) continue;
+      for (int l = 0; l < W; ++l) {
+        const int lane = c * W + l;
+        if (!stopped[l] || !alive[lane]) continue;
+        outcomes[lane].diverged = true;
+        outcomes[lane].divergence_time = t_next;
+        outcomes[lane].reason = non_finite[l] ? "non-finite state" : "|pl| > 10 Ps";
+        alive[lane] = false;
         --alive_count;
       }
-      for (V& v : x) std::experimental::where(non_finite || over_pressure, v) = V(0.0);
-      if (alive_count == 0) break;
+      for (Vec<W>& v : x[c]) v = stopped ? Vec<W>{} : v;
     }
+    if (alive_count == 0) break;
     zr = zr0;
   }
   return outcomes;
