@@ -12,15 +12,17 @@
 //   Batch*                 B lanes in one SimulateBatch; counters give us per simulation
 //   NloptEvaluation        one evaluation of the tune_afcis problem inside Search
 //   Sweep1000              1000 points, ParallelFor over --jobs threads (real time)
-// Counters: rhs_per_sim (right-hand sides per simulation), sim_us (microseconds
-// per simulation, for cases that run several).
+// Counters: rhs_per_sim (right-hand sides per simulation) and sims (simulations,
+// or evaluations, per iteration: time per simulation = time / sims).
 //
 // --afcis_peer_out=DIR writes the default study's parameters and metrics
 // (workbench_metrics.json) and trace (workbench_trace.csv) for
-// bench/peers/quarter_car_peer.py, then runs the benchmarks as usual.
+// bench/peers/quarter_car_peer.py, and the integration errors of RK4 and CVODE
+// (accuracy.json), then runs the benchmarks as usual.
 #include <benchmark/benchmark.h>
 #include <ceres/jet.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <filesystem>
@@ -45,13 +47,12 @@ long RhsPerSimulation(const SimulationConfig& config) {
   return config.SampleCount() * config.simulation.substeps * 4;
 }
 
+// rhs_per_sim: right-hand sides per simulation; sims: simulations per
+// iteration (time per simulation = time / sims).
 void SetSimulationCounters(benchmark::State& state, const SimulationConfig& config,
                            double sims_per_iteration) {
   state.counters["rhs_per_sim"] = static_cast<double>(RhsPerSimulation(config));
-  // Seconds per simulation, shown in us.
-  state.counters["sim_us"] = benchmark::Counter(
-      sims_per_iteration * 1e-6, benchmark::Counter::kIsIterationInvariantRate |
-                                     benchmark::Counter::kInvert);
+  state.counters["sims"] = sims_per_iteration;
 }
 
 // StreamingMetrics for one configuration. SimulateMetrics builds one per run;
@@ -187,17 +188,23 @@ void BM_SimulateStoredTrace(benchmark::State& state) {
 }
 BENCHMARK(BM_SimulateStoredTrace)->Unit(benchmark::kMicrosecond);
 
-// The same simulation with CVODE (BDF, rtol 1e-8), streaming metrics.
+// The same simulation with CVODE (BDF), streaming metrics; argument: -log10 rtol.
 void BM_SimulateCvode(benchmark::State& state) {
   SimulationConfig config;
   config.simulation.integrator = Integrator::kCvode;
+  config.simulation.rtol = std::pow(10.0, -static_cast<double>(state.range(0)));
   const Road road = MakeRoad(config.road);
   const ImpulseSequence shaper = DesignShaper(config.shaper);
   for (auto _ : state)
     benchmark::DoNotOptimize(SimulateMetrics(config, PsdOptions{}, road, shaper));
   SetSimulationCounters(state, config, 1);
 }
-BENCHMARK(BM_SimulateCvode)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SimulateCvode)
+    ->ArgName("rtol_exp")
+    ->Arg(6)
+    ->Arg(8)
+    ->Arg(10)
+    ->Unit(benchmark::kMillisecond);
 
 // RK4 with the five hydraulic parameters as ceres::Jet<double, 5>.
 void BM_SimulateJet5(benchmark::State& state) {
@@ -224,7 +231,7 @@ BENCHMARK(BM_SimulateJet5)->Unit(benchmark::kMicrosecond);
 // The tune_afcis study (studies/tune_afcis.toml): AFCIS-4 on a 6 cm bump with the
 // unilateral tyre, rms_body_acc normalised by the passive car, max_susp_defl <= 6 cm;
 // LN_COBYLA over kp, kd (log) M' and the shaper frequency. One iteration is a
-// search of kEvaluations evaluations; sim_us is the time per evaluation.
+// search of kEvaluations evaluations (counter sims).
 void BM_NloptEvaluation(benchmark::State& state) {
   constexpr long kEvaluations = 40;
   SimulationConfig config;
@@ -261,11 +268,8 @@ void BM_NloptEvaluation(benchmark::State& state) {
     evaluations += static_cast<long>(result.history.size());
     benchmark::DoNotOptimize(result.best.value.objective);
   }
-  state.counters["evals_per_search"] =
+  state.counters["sims"] =
       static_cast<double>(evaluations) / static_cast<double>(state.iterations());
-  state.counters["sim_us"] = benchmark::Counter(
-      static_cast<double>(evaluations) * 1e-6,
-      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_NloptEvaluation)->Unit(benchmark::kMillisecond);
 
@@ -339,6 +343,42 @@ void RegisterNamedBenchmarks() {
   }
 }
 
+// Integration error of the default study: the largest |zs - zs_ref| and
+// |zu - zu_ref| over the trace, against RK4 with 256 substeps (h = 3.9 us; its
+// own error is below 1e-15 m). Both integrators solve the same sampled-data
+// problem, so they converge to the same reference.
+void WriteAccuracy(const std::filesystem::path& path) {
+  SimulationConfig config;
+  config.simulation.substeps = 256;
+  const Trace<double> reference = SimulateTrace(config).trace;
+  auto error = [&](const SimulationConfig& c) {
+    const Trace<double> t = SimulateTrace(c).trace;
+    double worst = 0;
+    for (std::size_t k = 0; k < t.size() && k < reference.size(); ++k) {
+      worst = std::max(worst, std::abs(t[k].body_disp_m - reference[k].body_disp_m));
+      worst = std::max(worst, std::abs(t[k].wheel_disp_m - reference[k].wheel_disp_m));
+    }
+    return worst;
+  };
+  std::ofstream out(path);
+  out.precision(3);
+  out << "{\n  \"reference\": \"rk4, 256 substeps\",\n  \"max_displacement_error_m\": {";
+  const char* sep = "\n";
+  for (int substeps : {1, 2, 4, 8}) {
+    SimulationConfig c;
+    c.simulation.substeps = substeps;
+    out << sep << "    \"rk4_substeps_" << substeps << "\": " << error(c);
+    sep = ",\n";
+  }
+  for (int exponent : {6, 8, 10}) {
+    SimulationConfig c;
+    c.simulation.integrator = Integrator::kCvode;
+    c.simulation.rtol = std::pow(10.0, -exponent);
+    out << sep << "    \"cvode_rtol_1e-" << exponent << "\": " << error(c);
+  }
+  out << "\n  }\n}\n";
+}
+
 // Parameters (the ones the peer needs, MODEL.md names), metrics and trace of
 // the default study.
 void WritePeerFiles(const std::filesystem::path& dir) {
@@ -386,6 +426,7 @@ void WritePeerFiles(const std::filesystem::path& dir) {
   out << "\n  }\n}\n";
   std::ofstream csv(dir / "workbench_trace.csv");
   WriteTraceCsv(trace.trace, csv);
+  WriteAccuracy(dir / "accuracy.json");
 }
 
 }  // namespace

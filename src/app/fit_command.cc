@@ -618,13 +618,8 @@ nlohmann::json RunFit(const Study& study, const RunContext& ctx) {
       ctx.run_dir / "fit.gp",
       PlotScript(study.meta.name + ": measured vs fitted (" + ModeName(spec.mode) + " mode)",
                  panels));
-  bool plotted = true;
-  try {
-    RunGnuplot(ctx.run_dir, "fit.gp");
-  } catch (const std::exception& e) {
-    plotted = false;
-    warnings.push_back(std::string("no fit.png: ") + e.what());
-  }
+  const bool plotted = RunGnuplot(ctx.run_dir, "fit.gp");
+  if (!plotted) warnings.push_back("no fit.png: gnuplot failed (the script fit.gp is kept)");
   WriteFileAtomically(ctx.run_dir / "fitted_actuator.toml",
                       FittedActuatorToml(study, spec, result));
   WriteFileAtomically(ctx.run_dir / "report.md",

@@ -17,17 +17,19 @@ std::string GnuplotQuote(const std::string& text) {
   return out + "'";
 }
 
-void RunGnuplot(const std::filesystem::path& dir, const std::string& script_name) {
+bool RunGnuplot(const std::filesystem::path& dir, const std::string& script_name) {
   const std::string command = "cd " + GnuplotQuote(dir.string()) + " && gnuplot " +
                               GnuplotQuote(script_name) + " 2>&1";
   // gnuplot quoting matches POSIX sh single quotes except for the '' escape,
   // which sh reads as two adjacent quoted strings: the same text.
   const int status = std::system(command.c_str());
-  if (status != 0) {
-    throw std::runtime_error("gnuplot failed on " + (dir / script_name).string() +
-                             " (exit status " + std::to_string(WEXITSTATUS(status)) +
-                             "); is gnuplot installed (Debian package gnuplot-nox)?");
-  }
+  if (status == 0) return true;
+  // The data is safe in the run's CSV files: a missing plot is a warning.
+  std::fprintf(stderr,
+               "afcis: warning: gnuplot failed on %s (exit status %d); the plot can be drawn later "
+               "with `gnuplot %s` (Debian package gnuplot-nox)\n",
+               (dir / script_name).c_str(), WEXITSTATUS(status), script_name.c_str());
+  return false;
 }
 
 namespace {

@@ -33,9 +33,10 @@ void PlotHistory(const std::filesystem::path& dir, const std::string& name,
                  const std::string& title, const std::string& csv_file, const std::string& x,
                  const std::string& y);
 
-// Runs `gnuplot NAME.gp` in `dir`. Throws std::runtime_error when gnuplot is
-// missing or fails (the script stays, so the plot can be drawn later).
-void RunGnuplot(const std::filesystem::path& dir, const std::string& script_name);
+// Runs `gnuplot NAME.gp` in `dir`. When gnuplot is missing or fails, prints a
+// warning and returns false: the script and its data stay, so the plot can be
+// drawn later; the run itself is not lost for a picture.
+bool RunGnuplot(const std::filesystem::path& dir, const std::string& script_name);
 
 // Quotes a string for a gnuplot script (single quotes, no escapes inside).
 std::string GnuplotQuote(const std::string& text);

@@ -121,6 +121,8 @@ int Validate(const Options& o) {
 
 int main(int argc, char** argv) {
   const afcis::MpiSession mpi(&argc, &argv);
+  // A file-size limit (ulimit -f) must give a write error with a message, not a signal.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{
       "afcis - active force control with input shaping on a hydraulic quarter car.\n"
       "Study files are TOML (see README.md); every number is SI unless its key says otherwise."};

@@ -69,7 +69,7 @@ void PlotSweep(const fs::path& dir, const Study& study, const SweepSpec& spec) {
   std::vector<std::string> groups{""};
   if (!categorical.empty()) groups = spec.variables[categorical[0] - 2].choices;
   auto select = [&](const std::string& g, const std::string& expr) {
-    if (g.empty()) return expr;
+    if (g.empty()) return "(" + expr + ")";
     return "(strcol(" + std::to_string(categorical[0]) + ") eq " + GnuplotQuote(g) + " ? " + expr + " : NaN)";
   };
   if (numeric.size() == 1) {

@@ -3,7 +3,8 @@
 // latency of its right-hand side (the sqrt in dpl/dt); B lanes side by side in
 // structure-of-arrays form fill the pipeline instead: each value is a vector of
 // W lanes (the target's widest: 2 on baseline x86-64, 4 with AVX, 8 with
-// AVX-512) and the B / W chunks of a stage are independent chains.
+// AVX-512, narrower where that leaves at least two chunks) and the B / W chunks
+// of a stage are independent chains.
 //
 // Every lane performs the same IEEE operations in the same order as the scalar
 // kernel (QuarterCar::Derivative, Rk4Step, AfcController::Command,
@@ -339,14 +340,23 @@ std::array<int, B> ReferenceSources(std::span<const SimulationConfig> lanes,
 }
 
 // RunSampledLoop with an Rk4Stepper, B lanes in C chunks of W.
+// Chunk width: the native width, but at least two chunks where B allows, so
+// that two independent chains overlap (one chain would be latency-bound again).
+template <int B>
+constexpr int ChunkWidth() {
+  int w = kNativeLanes;
+  while (w > 2 && (B % w != 0 || B / w < 2)) w /= 2;
+  return w;
+}
+
 template <int B, typename RoadT, typename Observer>
 std::array<SimulationOutcome, B> RunBatch(std::span<const SimulationConfig> lanes,
                                           const RoadT& road,
                                           std::span<const ImpulseSequence> shapers,
                                           Observer& observe) {
-  constexpr int W = B < kNativeLanes ? B : kNativeLanes;
+  constexpr int W = ChunkWidth<B>();
   constexpr int C = B / W;
-  static_assert(W >= 2 && C * W == B, "B: a multiple of 2 lanes");
+  static_assert(B >= 2 && C * W == B, "B: a multiple of 2 lanes");
   const int used = static_cast<int>(lanes.size());
   const SimulationConfig& first = lanes[0];
   const double rate = first.controller.rate;

@@ -1,0 +1,147 @@
+// Nothing lost: sweeps and tuning runs killed with SIGKILL at seeded random
+// moments, 20 kills in all, leave an intact catalogue in which every finished
+// evaluation is present exactly once; --resume completes the sweep to the same
+// points.csv as an uninterrupted run. A full disk (a file-size limit) gives a
+// clear error and no half-written results.
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "app/catalog.h"
+
+namespace afcis {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string Slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path FreshDir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("afcis_crash_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+// Starts afcis with `args`, kills it with SIGKILL after `delay`; true if it was
+// still running (killed), false if it had finished.
+bool RunAndKill(const std::vector<std::string>& args, std::chrono::milliseconds delay) {
+  const pid_t child = fork();
+  if (child == 0) {
+    const int devnull = ::open("/dev/null", O_WRONLY);
+    dup2(devnull, 1);
+    dup2(devnull, 2);
+    std::vector<char*> argv{const_cast<char*>(AFCIS_BINARY)};
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    execv(AFCIS_BINARY, argv.data());
+    _exit(127);
+  }
+  std::this_thread::sleep_for(delay);
+  kill(child, SIGKILL);
+  int status = 0;
+  waitpid(child, &status, 0);
+  return WIFSIGNALED(status);
+}
+
+int Afcis(const std::string& args) {
+  const int s = std::system((std::string(AFCIS_BINARY) + " " + args + " --quiet > /dev/null 2>&1").c_str());
+  return WIFEXITED(s) ? WEXITSTATUS(s) : -1;
+}
+
+TEST(CrashSafety, TwentyKillsLoseAndDuplicateNothing) {
+  std::mt19937 rng(20081227);
+  const fs::path dir = FreshDir("kills");
+  std::ofstream(dir / "sweep.toml")
+      << "[study]\nname = \"kill_sweep\"\nkind = \"sweep\"\n"
+         "[sweep]\nmethod = \"lhs\"\nsamples = 1500\nseed = 3\nchunk = 8\nmetrics = [\"rms_body_acc\", \"max_susp_defl\"]\n"
+         "[[sweep.variables]]\npath = \"controller.mass_estimate\"\nlower = 150.0\nupper = 430.0\n"
+         "[[sweep.variables]]\npath = \"shaper.frequency\"\nlower = 0.9\nupper = 1.7\n";
+  std::ofstream(dir / "tune.toml")
+      << "[study]\nname = \"kill_tune\"\nkind = \"tune\"\n[shaper]\ntype = \"zvd\"\n"
+         "[tune]\nalgorithm = \"LN_SBPLX\"\nmax_evals = 400\nstarts = 4\n"
+         "[[tune.variables]]\npath = \"controller.kp\"\nlower = 5000.0\nupper = 60000.0\nscale = \"log\"\n"
+         "[[tune.variables]]\npath = \"shaper.frequency\"\nlower = 0.8\nupper = 2.5\n";
+  const std::string results = (dir / "results").string();
+  const std::string sweep = (dir / "sweep.toml").string(), tune = (dir / "tune.toml").string();
+  std::uniform_int_distribution<int> delay_ms(60, 400);
+
+  int kills = 0;
+  // 12 kills of one sweep, resumed each time.
+  for (int k = 0; k < 12; ++k) {
+    std::vector<std::string> args{"run", sweep, "--jobs", "2", "--results", results};
+    if (k > 0) args.push_back("--resume");
+    kills += RunAndKill(args, std::chrono::milliseconds(delay_ms(rng)));
+    Catalog c(dir / "results/catalog.sqlite");
+    ASSERT_EQ(c.IntegrityCheck(), "ok") << "after kill " << k;
+  }
+  // 8 kills of tuning runs (a killed tuning run is not resumed: it stays
+  // "running" in the catalogue with the evaluations it committed).
+  for (int k = 0; k < 8; ++k)
+    kills += RunAndKill({"run", tune, "--jobs", "2", "--results", results},
+                        std::chrono::milliseconds(delay_ms(rng)));
+  EXPECT_EQ(kills, 20);
+
+  ASSERT_EQ(Afcis("run " + sweep + " --jobs 2 --resume --results " + results), 0);
+  ASSERT_EQ(Afcis("run " + sweep + " --jobs 2 --results " + (dir / "ref").string() + " --out " +
+                  (dir / "ref_run").string()), 0);
+  Catalog catalog(dir / "results/catalog.sqlite");
+  EXPECT_EQ(catalog.IntegrityCheck(), "ok");
+  const auto sweeps = catalog.ListRuns("kill_sweep");
+  ASSERT_EQ(sweeps.size(), 1u);
+  EXPECT_EQ(sweeps[0].status, "finished");
+  const std::vector<long> idx = catalog.PointIndices(sweeps[0].id);
+  ASSERT_EQ(idx.size(), 1500u);
+  for (long i = 0; i < 1500; ++i) ASSERT_EQ(idx[i], i);
+  EXPECT_EQ(Slurp(fs::path(sweeps[0].run_dir) / "points.csv"), Slurp(dir / "ref_run/points.csv"));
+
+  for (const RunRow& r : catalog.ListRuns("kill_tune")) {
+    EXPECT_EQ(r.status, "running");  // killed before it could say otherwise
+    const auto rows = catalog.Evaluations(r.id);
+    std::set<std::pair<int, long>> keys;
+    for (const EvaluationRow& e : rows) EXPECT_TRUE(keys.insert({e.start, e.idx}).second);
+    EXPECT_FALSE(fs::exists(fs::path(r.run_dir) / "summary.json"));
+  }
+}
+
+TEST(CrashSafety, FullDiskIsAClearErrorAndLeavesNoHalfWrittenFile) {
+  const fs::path dir = FreshDir("disk");
+  std::ofstream(dir / "s.toml") << "[study]\nname = \"disk_full\"\n";
+  // 200 KiB: the catalogue fits, the 1.2 MB trace does not.
+  const std::string cmd = "ulimit -f 200; " + std::string(AFCIS_BINARY) + " run " + (dir / "s.toml").string() +
+                          " --results " + (dir / "results").string() + " --out " + (dir / "out").string() +
+                          " > " + (dir / "log").string() + " 2>&1";
+  const int s = std::system(("bash -c '" + cmd + "'").c_str());
+  EXPECT_EQ(WEXITSTATUS(s), 1);
+  const std::string log = Slurp(dir / "log");
+  EXPECT_NE(log.find("File too large"), std::string::npos) << log;
+  EXPECT_NE(log.find("traces.csv"), std::string::npos) << log;
+  EXPECT_FALSE(fs::exists(dir / "out/traces.csv"));
+  EXPECT_FALSE(fs::exists(dir / "out/summary.json"));
+  for (const auto& e : fs::directory_iterator(dir / "out"))
+    EXPECT_EQ(e.path().string().find(".tmp."), std::string::npos) << e.path();
+  Catalog catalog(dir / "results/catalog.sqlite");
+  EXPECT_EQ(catalog.IntegrityCheck(), "ok");
+  const auto runs = catalog.ListRuns();
+  ASSERT_EQ(runs.size(), 1u);
+  EXPECT_EQ(runs[0].status, "failed");
+}
+
+}  // namespace
+}  // namespace afcis
