@@ -7,7 +7,7 @@ Reads Google Benchmark's JSON (run with --benchmark_repetitions and
 --afcis_peer_out), prints a Markdown table with the issue's targets and writes the
 same figures as JSON.
 
-Usage: summarize.py BENCH_JSON PEER_JSON ACCURACY_JSON [--out FILE]
+Usage: summarize.py BENCH_JSON PEER_JSON ACCURACY_JSON [--cli-sweep-json FILE] [--out FILE]
 Single-threaded cases use the median CPU time per simulation; the sweeps use the
 median wall time (they run on several threads).
 """
@@ -41,6 +41,7 @@ def main():
     ap.add_argument("bench_json")
     ap.add_argument("peer_json")
     ap.add_argument("accuracy_json")
+    ap.add_argument("--cli-sweep-json", help="afcis run timings from run_bench.sh")
     ap.add_argument("--out")
     args = ap.parse_args()
     context, c = load_medians(args.bench_json)
@@ -148,6 +149,17 @@ def main():
                  f"{'yes' if peer['metrics_agree'] else 'NO'} ("
                  + ", ".join(f"{k} {v:.1e}" for k, v in s["peer_worst_rel_diff"].items())
                  + ") | within 0.5 % |")
+    cli = args.cli_sweep_json
+    if cli:
+        try:
+            with open(cli) as fh:
+                t = json.load(fh)
+            s["cli_sweep_572_s"] = t
+            lines.append(f"| afcis run sweep_mass_mismatch (572 points): --jobs 1 / 2 | "
+                         f"{t['jobs_1']:.2f} / {t['jobs_2']:.2f} s, speed-up "
+                         f"{t['jobs_1'] / t['jobs_2']:.2f} | |")
+        except FileNotFoundError:
+            pass
     print("\n".join(lines))
     if args.out:
         with open(args.out, "w") as fh:

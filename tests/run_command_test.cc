@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <cmath>
 
 #include "app/catalog.h"
 
@@ -156,6 +157,21 @@ TEST(RunCommand, TunerStartedInADivergingRegionEndsFeasible) {
   EXPECT_GT(s["diverged_evaluations"].get<long>(), 0);
   EXPECT_TRUE(s["best"]["feasible"].get<bool>());
   EXPECT_GT(s["best"]["parameters"]["actuator.valve_time_constant"].get<double>(), 2e-4);
+  // Each diverged evaluation says when (history.csv's last column) and counts as infeasible.
+  std::istringstream history(Slurp(root / "d/history.csv"));
+  std::string line;
+  std::getline(history, line);
+  EXPECT_NE(line.find(",divergence_time_s"), std::string::npos);
+  long diverged_rows = 0;
+  while (std::getline(history, line)) {
+    const double t = std::stod(line.substr(line.rfind(',') + 1));
+    if (!std::isnan(t)) {
+      ++diverged_rows;
+      EXPECT_GT(t, 0.0);
+      EXPECT_LE(t, 5.0);
+    }
+  }
+  EXPECT_EQ(diverged_rows, s["diverged_evaluations"].get<long>());
 }
 
 TEST(RunCommand, BadTuneSectionsExitWithTwo) {

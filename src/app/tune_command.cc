@@ -19,13 +19,18 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Mean over scenarios of every metric, in kMetricTable order (history columns).
-std::vector<double> MeanMetrics(const Evaluation& e) {
-  std::vector<double> mean(kMetricTable.size(), 0.0);
-  for (const ScenarioOutcome& s : e.scenarios)
+// History columns per evaluation: the mean over scenarios of every metric, in
+// kMetricTable order, then the time of the first divergence (NaN if none).
+std::vector<double> HistoryExtras(const Evaluation& e) {
+  std::vector<double> extras(kMetricTable.size(), 0.0);
+  double diverged_at = std::nan("");
+  for (const ScenarioOutcome& s : e.scenarios) {
     for (std::size_t m = 0; m < kMetricTable.size(); ++m)
-      mean[m] += s.metrics.*kMetricTable[m].member / e.scenarios.size();
-  return mean;
+      extras[m] += s.metrics.*kMetricTable[m].member / e.scenarios.size();
+    if (s.outcome.diverged && std::isnan(diverged_at)) diverged_at = s.outcome.divergence_time;
+  }
+  extras.push_back(diverged_at);
+  return extras;
 }
 
 std::string Number(double v) {
@@ -41,7 +46,7 @@ std::string HistoryCsv(const TuneSpec& spec, const SearchResult& r) {
   csv << ",objective,merit,feasible,diverged";
   for (const MetricConstraint& c : spec.objective.constraints) csv << ",g_" << c.metric.name;
   for (const MetricInfo& m : kMetricTable) csv << "," << m.name;
-  csv << "\n";
+  csv << ",divergence_time_s\n";
   long n = 0;
   for (const EvaluationRecord& e : r.history) {
     csv << n++ << "," << e.start << "," << e.index;
@@ -89,7 +94,7 @@ nlohmann::json RunTune(const Study& study, const RunContext& ctx, Catalog& catal
   problem.constraint_count = static_cast<int>(spec.objective.constraints.size());
   problem.evaluate = [&](std::span<const double> x) {
     const Evaluation e = objective.Evaluate(ApplyVariables(spec.scenarios, spec.variables, x));
-    return ProblemValue{e.objective, e.constraints, e.diverged_scenarios > 0, MeanMetrics(e)};
+    return ProblemValue{e.objective, e.constraints, e.diverged_scenarios > 0, HistoryExtras(e)};
   };
 
   const long budget = spec.search.max_evals * spec.search.starts;
@@ -110,6 +115,7 @@ nlohmann::json RunTune(const Study& study, const RunContext& ctx, Catalog& catal
     nlohmann::json metrics = nlohmann::json::object();
     for (std::size_t m = 0; m < kMetricTable.size(); ++m)
       metrics[std::string(kMetricTable[m].name)] = e.value.extras[m];
+    if (e.value.diverged) metrics["divergence_time_s"] = e.value.extras.back();
     pending.push_back({e.index, e.start,
                        ParametersJson(spec, e.x).dump(), e.value.objective, e.feasible,
                        e.value.diverged, metrics.dump()});
