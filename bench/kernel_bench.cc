@@ -62,8 +62,9 @@ void SetSimulationCounters(benchmark::State& state, const SimulationConfig& conf
 // the same size reuses its storage, and a fresh copy behaves as a fresh object.
 StreamingMetrics MakeStreamingMetrics(const SimulationConfig& config, const Road& road,
                                       const ImpulseSequence& shaper) {
-  return StreamingMetrics(MakeMetricContext(config, PsdOptions{}, FinalReference(config, road, shaper)),
-                          config.SampleCount() + 1);
+  return StreamingMetrics(
+      MakeMetricContext(config, PsdOptions{}, FinalReference(config, road, shaper)),
+      config.SampleCount() + 1);
 }
 
 void BM_RightHandSide(benchmark::State& state) {
@@ -397,27 +398,31 @@ void WritePeerFiles(const std::filesystem::path& dir) {
       << "    \"ms\": " << v.sprung_mass << ", \"mu\": " << v.unsprung_mass
       << ", \"ks\": " << v.spring_stiffness << ", \"bs\": " << v.damping
       << ", \"kt\": " << v.tyre_stiffness << ",\n"
-      << "    \"deflection_limit\": " << v.deflection_limit << ", \"unilateral\": "
-      << (v.tyre_contact == TyreContact::kUnilateral ? "true" : "false") << ",\n"
+      << "    \"deflection_limit\": " << v.deflection_limit
+      << ", \"unilateral\": " << (v.tyre_contact == TyreContact::kUnilateral ? "true" : "false")
+      << ",\n"
       << "    \"alpha\": " << a.alpha << ", \"beta\": " << a.beta << ", \"gamma\": " << a.gamma
-      << ", \"Ps\": " << a.supply_pressure << ", \"A\": " << a.area << ", \"kv\": "
-      << a.valve_gain << ", \"tau\": " << a.valve_time_constant << ", \"current_limit\": "
-      << a.current_limit << ",\n"
+      << ", \"Ps\": " << a.supply_pressure << ", \"A\": " << a.area << ", \"kv\": " << a.valve_gain
+      << ", \"tau\": " << a.valve_time_constant << ", \"current_limit\": " << a.current_limit
+      << ",\n"
       << "    \"controller\": \""
-      << (k.type == ControllerType::kPdAfc ? "pd_afc" : k.type == ControllerType::kPd ? "pd" : "passive")
+      << (k.type == ControllerType::kPdAfc ? "pd_afc"
+          : k.type == ControllerType::kPd  ? "pd"
+                                           : "passive")
       << "\", \"rate\": " << k.rate << ", \"kp\": " << k.kp << ", \"kd\": " << k.kd
       << ", \"mass_estimate\": " << k.mass_estimate << ", \"force_gain\": " << k.force_gain
       << ", \"reference\": \"" << (k.reference == ReferenceType::kRoad ? "road" : "zero")
       << "\",\n    \"shaper\": \"" << ShaperTypeName(c.shaper.primary.type)
       << "\", \"shaper_frequency\": " << c.shaper.primary.frequency
       << ", \"shaper_damping\": " << c.shaper.primary.damping << ",\n"
-      << "    \"road\": \"" << RoadTypeName(c.road.type) << "\", \"bump_height\": "
-      << c.road.bump.height << ", \"bump_start\": " << c.road.bump.start
+      << "    \"road\": \"" << RoadTypeName(c.road.type)
+      << "\", \"bump_height\": " << c.road.bump.height << ", \"bump_start\": " << c.road.bump.start
       << ", \"bump_length\": " << c.road.bump.length << ",\n"
-      << "    \"duration\": " << c.simulation.duration << ", \"substeps\": "
-      << c.simulation.substeps << ", \"psd_column\": \"" << kTraceColumnNames[PsdOptions{}.column]
-      << "\", \"psd_band_low\": " << PsdOptions{}.band_low << ", \"psd_band_high\": "
-      << PsdOptions{}.band_high << ", \"psd_max_segment\": " << PsdOptions{}.max_segment
+      << "    \"duration\": " << c.simulation.duration
+      << ", \"substeps\": " << c.simulation.substeps << ", \"psd_column\": \""
+      << kTraceColumnNames[PsdOptions{}.column] << "\", \"psd_band_low\": " << PsdOptions{}.band_low
+      << ", \"psd_band_high\": " << PsdOptions{}.band_high
+      << ", \"psd_max_segment\": " << PsdOptions{}.max_segment
       << "\n  },\n  \"diverged\": " << (run.outcome.diverged ? "true" : "false")
       << ",\n  \"metrics\": {";
   for (std::size_t m = 0; m < kMetricTable.size(); ++m)

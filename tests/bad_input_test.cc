@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "cli_support.h"
+
 namespace afcis {
 namespace {
 
@@ -100,13 +102,9 @@ std::vector<BadInput> Catalogue() {
 }
 
 std::string RunCommand(const std::string& command, int* status) {
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  while (std::fgets(buf.data(), buf.size(), pipe)) out += buf.data();
-  const int s = pclose(pipe);
-  *status = WIFEXITED(s) ? WEXITSTATUS(s) : -1;
-  return out;
+  const cli_test::CliRun run = cli_test::RunShell(command);
+  *status = run.status;
+  return run.output;
 }
 
 std::vector<fs::path> Listing(const fs::path& dir) {

@@ -188,26 +188,30 @@ TEST(BatchSimulator, SaysWhyConfigurationsCannotShareABatch) {
     change(c);
     return BatchIncompatibility(base, c).value_or("");
   };
-  EXPECT_NE(why([](SimulationConfig& c) { c.simulation.integrator = Integrator::kCvode; }).find("cvode"),
-            std::string::npos);
-  EXPECT_NE(why([](SimulationConfig& c) { c.controller.sensor.acc_noise_std = 0.1; }).find("sensor"),
-            std::string::npos);
+  EXPECT_NE(
+      why([](SimulationConfig& c) { c.simulation.integrator = Integrator::kCvode; }).find("cvode"),
+      std::string::npos);
+  EXPECT_NE(
+      why([](SimulationConfig& c) { c.controller.sensor.acc_noise_std = 0.1; }).find("sensor"),
+      std::string::npos);
   EXPECT_NE(why([](SimulationConfig& c) { c.controller.rate = 500; }).find("rate"),
             std::string::npos);
   EXPECT_NE(why([](SimulationConfig& c) { c.simulation.duration = 4; }).find("samples"),
             std::string::npos);
   EXPECT_NE(why([](SimulationConfig& c) { c.simulation.substeps = 4; }).find("substeps"),
             std::string::npos);
-  EXPECT_NE(why([](SimulationConfig& c) { c.controller.type = ControllerType::kPassive; })
-                .find("passive"),
+  EXPECT_NE(why([](SimulationConfig& c) {
+              c.controller.type = ControllerType::kPassive;
+            }).find("passive"),
             std::string::npos);
 
   std::vector<SimulationConfig> lanes{base, base};
   lanes[1].controller.rate = 500;
   const std::vector<ImpulseSequence> shapers(2, DesignShaper(base.shaper));
   const Road road = MakeRoad(base.road);
-  EXPECT_THROW(SimulateBatch<kBatchLanes4>(lanes, road, shapers, [](int, const TraceRow<double>&) {}),
-               std::invalid_argument);
+  EXPECT_THROW(
+      SimulateBatch<kBatchLanes4>(lanes, road, shapers, [](int, const TraceRow<double>&) {}),
+      std::invalid_argument);
   const std::vector<SimulationConfig> too_many(5, base);
   const std::vector<ImpulseSequence> five(5, DesignShaper(base.shaper));
   EXPECT_THROW(

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "app/study_file.h"
+#include "cli_support.h"
 #include "sim/simulator.h"
 
 namespace afcis {
@@ -19,35 +20,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-  int status;
-  std::string output;  // stdout and stderr
-};
-
-CliRun Afcis(const std::string& args) {
-  const std::string command = std::string(AFCIS_BINARY) + " " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  while (std::fgets(buf.data(), buf.size(), pipe)) out += buf.data();
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
-
-fs::path FreshDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("afcis_cli_test_" + name + "_" +
-                                                    std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using cli_test::Afcis;
+using cli_test::CliRun;
+using cli_test::FreshDir;
+using cli_test::Slurp;
 
 const fs::path kStudy = fs::path(AFCIS_SOURCE_DIR) / "studies/paper_2008/afcis_zvdd.toml";
 

@@ -19,25 +19,15 @@
 #include <thread>
 
 #include "app/catalog.h"
+#include "cli_support.h"
 
 namespace afcis {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-fs::path FreshDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("afcis_crash_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+using cli_test::FreshDir;
+using cli_test::Slurp;
 
 // Starts afcis with `args`, kills it with SIGKILL after `delay`; true if it was
 // still running (killed), false if it had finished.
@@ -60,10 +50,7 @@ bool RunAndKill(const std::vector<std::string>& args, std::chrono::milliseconds 
   return WIFSIGNALED(status);
 }
 
-int Afcis(const std::string& args) {
-  const int s = std::system((std::string(AFCIS_BINARY) + " " + args + " --quiet > /dev/null 2>&1").c_str());
-  return WIFEXITED(s) ? WEXITSTATUS(s) : -1;
-}
+int Afcis(const std::string& args) { return cli_test::Afcis(args + " --quiet").status; }
 
 TEST(CrashSafety, TwentyKillsLoseAndDuplicateNothing) {
   std::mt19937 rng(20081227);

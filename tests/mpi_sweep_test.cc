@@ -8,26 +8,21 @@
 #include <fstream>
 #include <sstream>
 
+#include "cli_support.h"
+
 namespace afcis {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using cli_test::Slurp;
 
 TEST(MpiSweep, TwoRanksGiveTheSamePointsAsOneThread) {
 #ifndef AFCIS_WITH_MPI
   GTEST_SKIP() << "built without MPI";
 #else
   ASSERT_EQ(std::system("command -v mpirun > /dev/null"), 0) << "MPI build but no mpirun (openmpi-bin)";
-  const fs::path dir = fs::temp_directory_path() / ("afcis_mpi_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = cli_test::FreshDir("mpi");
   std::ofstream(dir / "s.toml") << "[study]\nname = \"mpi_sweep\"\nkind = \"sweep\"\n[simulation]\nduration = 2.0\n"
                                    "[sweep]\nmethod = \"sobol\"\nsamples = 30\nchunk = 4\n"
                                    "[[sweep.variables]]\npath = \"controller.mass_estimate\"\nlower = 150.0\nupper = 430.0\n"

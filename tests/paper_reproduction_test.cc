@@ -14,18 +14,14 @@
 #include <string>
 
 #include "app/report_table.h"
+#include "cli_support.h"
 
 namespace afcis {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using cli_test::Slurp;
 
 std::vector<std::string> Cells(const std::string& line) {
   std::vector<std::string> cells;

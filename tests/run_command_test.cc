@@ -15,36 +15,20 @@
 #include <cmath>
 
 #include "app/catalog.h"
+#include "cli_support.h"
 
 namespace afcis {
 namespace {
 
 namespace fs = std::filesystem;
 
+using cli_test::FreshDir;
+using cli_test::Slurp;
+
 int AfcisStatus(const std::string& args, std::string* output = nullptr) {
-  const std::string command = std::string(AFCIS_BINARY) + " " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  while (std::fgets(buf.data(), buf.size(), pipe)) out += buf.data();
-  const int status = pclose(pipe);
-  if (output) *output = out;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-fs::path FreshDir(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("afcis_run_test_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
+  const cli_test::CliRun run = cli_test::Afcis(args);
+  if (output) *output = run.output;
+  return run.status;
 }
 
 nlohmann::json Summary(const fs::path& run_dir) {

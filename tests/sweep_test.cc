@@ -18,6 +18,7 @@
 #include <thread>
 
 #include "app/catalog.h"
+#include "cli_support.h"
 #include "tuners/sweep_design.h"
 
 namespace afcis {
@@ -78,19 +79,8 @@ TEST(SweepDesign, SpaceFillingDesignsHaveTheirCountAndStayInBounds) {
   EXPECT_EQ(sobol[2][0], 0.25);
 }
 
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-fs::path FreshDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("afcis_sweep_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+using cli_test::FreshDir;
+using cli_test::Slurp;
 
 fs::path WriteSweep(const fs::path& dir, int mass_levels, int freq_levels) {
   const fs::path file = dir / "sweep.toml";
@@ -105,9 +95,7 @@ fs::path WriteSweep(const fs::path& dir, int mass_levels, int freq_levels) {
   return file;
 }
 
-int Afcis(const std::string& args) {
-  return std::system((std::string(AFCIS_BINARY) + " " + args + " --quiet > /dev/null 2>&1").c_str());
-}
+int Afcis(const std::string& args) { return cli_test::Afcis(args + " --quiet").status; }
 
 TEST(Sweep, PointsAreTheSameWhateverTheJobCount) {
   const fs::path dir = FreshDir("jobs");
@@ -183,7 +171,7 @@ TEST(Sweep, KilledRunResumesWithEveryPointExactlyOnce) {
 TEST(Sweep, ResumeWithoutAnUnfinishedRunIsBadInput) {
   const fs::path dir = FreshDir("noresume");
   const fs::path study = WriteSweep(dir, 2, 2);
-  EXPECT_EQ(WEXITSTATUS(Afcis("run " + study.string() + " --resume --results " + (dir / "r").string())), 2);
+  EXPECT_EQ(Afcis("run " + study.string() + " --resume --results " + (dir / "r").string()), 2);
 }
 
 }  // namespace

@@ -35,8 +35,8 @@ namespace batch_internal {
 void CheckBatch(std::span<const SimulationConfig> lanes, std::span<const ImpulseSequence> shapers,
                 int capacity) {
   if (lanes.empty() || static_cast<int>(lanes.size()) > capacity)
-    throw std::invalid_argument("batch of " + std::to_string(lanes.size()) +
-                                " lanes: must be 1.." + std::to_string(capacity));
+    throw std::invalid_argument("batch of " + std::to_string(lanes.size()) + " lanes: must be 1.." +
+                                std::to_string(capacity));
   if (shapers.size() != lanes.size())
     throw std::invalid_argument("batch: " + std::to_string(shapers.size()) +
                                 " impulse sequences for " + std::to_string(lanes.size()) +

@@ -222,8 +222,9 @@ Vec<W> BodyAcceleration(const ChunkPlant<W>& p, bool present, const ChunkState<W
 // QuarterCar::Derivative; its branches become selects. Always inlined: a call
 // per chunk and stage moves every operand through memory (about 25 % slower).
 template <int W>
-[[gnu::always_inline]] inline void Derivative(const ChunkPlant<W>& p, bool present, const ChunkState<W>& x,
-                const Vec<W>& current, double zr, ChunkState<W>& dx) {
+[[gnu::always_inline]] inline void Derivative(const ChunkPlant<W>& p, bool present,
+                                              const ChunkState<W>& x, const Vec<W>& current,
+                                              double zr, ChunkState<W>& dx) {
   const Vec<W> zero{};
   const Vec<W> fa = ActuatorForce(p, present, x);
   const Vec<W> fsd = SuspensionForce(p, x);
@@ -283,7 +284,7 @@ void BatchRk4Step(const std::array<ChunkPlant<W>, C>& plant, bool present,
                   double zr_start, double zr_mid, double zr_end, double h) {
   const double half_h = 0.5 * h;
   const double sixth_h = h / 6.0;
-  const std::array<ChunkState<W>, C> x0 = x;
+  const std::array<ChunkState<W>, C>& x0 = x;  // read until the last update
   std::array<ChunkState<W>, C> k, y, sum;
   for (int c = 0; c < C; ++c) {
     Derivative(plant[c], present, x0[c], current[c], zr_start, k[c]);
@@ -324,12 +325,11 @@ std::array<int, B> ReferenceSources(std::span<const SimulationConfig> lanes,
   for (int l = 0; l < static_cast<int>(lanes.size()); ++l) {
     source[l] = l;
     for (int m = 0; m < l; ++m) {
-      const bool same =
-          lanes[m].controller.reference == lanes[l].controller.reference &&
-          std::equal(shapers[m].begin(), shapers[m].end(), shapers[l].begin(), shapers[l].end(),
-                     [](const Impulse& a, const Impulse& b) {
-                       return a.time == b.time && a.amplitude == b.amplitude;
-                     });
+      const bool same = lanes[m].controller.reference == lanes[l].controller.reference &&
+                        std::equal(shapers[m].begin(), shapers[m].end(), shapers[l].begin(),
+                                   shapers[l].end(), [](const Impulse& a, const Impulse& b) {
+                                     return a.time == b.time && a.amplitude == b.amplitude;
+                                   });
       if (same) {
         source[l] = m;
         break;
@@ -339,7 +339,6 @@ std::array<int, B> ReferenceSources(std::span<const SimulationConfig> lanes,
   return source;
 }
 
-// RunSampledLoop with an Rk4Stepper, B lanes in C chunks of W.
 // Chunk width: the native width, but at least two chunks where B allows, so
 // that two independent chains overlap (one chain would be latency-bound again).
 template <int B>
@@ -349,6 +348,7 @@ constexpr int ChunkWidth() {
   return w;
 }
 
+// RunSampledLoop with an Rk4Stepper, B lanes in C chunks of W.
 template <int B, typename RoadT, typename Observer>
 std::array<SimulationOutcome, B> RunBatch(std::span<const SimulationConfig> lanes,
                                           const RoadT& road,
@@ -403,8 +403,7 @@ std::array<SimulationOutcome, B> RunBatch(std::span<const SimulationConfig> lane
       const ChunkState<W>& xc = x[c];
       const Vec<W> acc = BodyAcceleration(plant[c], present, xc);
       const Vec<W> force = ActuatorForce(plant[c], present, xc);
-      current[c] = present ? Command(controller[c], r, dr, xc[kZs], xc[kVs], acc, force)
-                           : Vec<W>{};
+      current[c] = present ? Command(controller[c], r, dr, xc[kZs], xc[kVs], acc, force) : Vec<W>{};
       const Vec<W> susp_defl = xc[kZs] - xc[kZu];
       const Vec<W> tyre_defl = xc[kZu] - zr;
       for (int l = 0; l < W; ++l) {
@@ -463,8 +462,7 @@ std::array<SimulationOutcome, B> SimulateBatch(std::span<const SimulationConfig>
                                                Observer&& observe) {
   batch_internal::CheckBatch(lanes, shapers, B);
   return std::visit(
-      [&](const auto& r) { return batch_internal::RunBatch<B>(lanes, r, shapers, observe); },
-      road);
+      [&](const auto& r) { return batch_internal::RunBatch<B>(lanes, r, shapers, observe); }, road);
 }
 
 }  // namespace afcis

@@ -21,9 +21,8 @@ namespace afcis {
 // f(0), ..., f(kStateSize - 1) as straight-line code.
 template <typename F>
 inline void ForEachStateIndex(F&& f) {
-  [&]<int... i>(std::integer_sequence<int, i...>) {
-    (f(i), ...);
-  }(std::make_integer_sequence<int, kStateSize>{});
+  [&]<int... i>(std::integer_sequence<int, i...>) { (f(i), ...); }
+  (std::make_integer_sequence<int, kStateSize>{});
 }
 
 template <typename T>
