@@ -155,8 +155,13 @@ void BM_Batch(benchmark::State& state, bool reuse) {
   const StreamingMetrics prototype = MakeStreamingMetrics(lanes[0], road, shapers[0]);
   std::vector<StreamingMetrics> metrics(B, prototype);
   for (auto _ : state) {
-    for (int l = 0; l < B; ++l)
-      metrics[l] = reuse ? prototype : MakeStreamingMetrics(lanes[l], road, shapers[l]);
+    for (int l = 0; l < B; ++l) {
+      if (reuse) {
+        metrics[l] = prototype;  // copy-assignment: no allocation
+      } else {
+        metrics[l] = MakeStreamingMetrics(lanes[l], road, shapers[l]);
+      }
+    }
     SimulateBatch<B>(lanes, road, shapers,
                      [&](int lane, const TraceRow<double>& row) { metrics[lane].Add(row); });
     for (int l = 0; l < B; ++l) benchmark::DoNotOptimize(metrics[l].Finish());
@@ -344,6 +349,35 @@ void RegisterNamedBenchmarks() {
   }
 }
 
+// The default bump, counting the right-hand sides CVODE evaluates (its callback
+// reads the road once per evaluation).
+class CountingBump {
+ public:
+  explicit CountingBump(const BumpParams& p) : road_(p) {}
+  double Height(double t) const {
+    ++count_;
+    return road_.Height(t);
+  }
+  double Slope(double t) const { return road_.Slope(t); }
+  long count() const { return count_; }
+
+ private:
+  BumpRoad road_;
+  mutable long count_ = 0;
+};
+
+long CvodeRhsPerSimulation(double rtol) {
+  SimulationConfig c;
+  const QuarterCar<double> plant(c.vehicle, c.actuator, true);
+  AfcController<double> controller(c.controller, c.actuator.current_limit);
+  const BumpRoad road(c.road.bump);
+  const CountingBump counting(c.road.bump);
+  CvodeStepper<CountingBump> stepper(plant, counting, rtol);
+  RunSampledLoop(plant, controller, road, DesignShaper(c.shaper), c.controller.reference,
+                 c.controller.rate, c.SampleCount(), stepper, [](const TraceRow<double>&) {});
+  return counting.count();
+}
+
 // Integration error of the default study: the largest |zs - zs_ref| and
 // |zu - zu_ref| over the trace, against RK4 with 256 substeps (h = 3.9 us; its
 // own error is below 1e-15 m). Both integrators solve the same sampled-data
@@ -377,6 +411,11 @@ void WriteAccuracy(const std::filesystem::path& path) {
     c.simulation.rtol = std::pow(10.0, -exponent);
     out << sep << "    \"cvode_rtol_1e-" << exponent << "\": " << error(c);
   }
+  out << "\n  },\n  \"rhs_per_simulation\": {\n    \"rk4_substeps_2\": "
+      << RhsPerSimulation(SimulationConfig{});
+  for (int exponent : {6, 8, 10})
+    out << ",\n    \"cvode_rtol_1e-" << exponent
+        << "\": " << CvodeRhsPerSimulation(std::pow(10.0, -exponent));
   out << "\n  }\n}\n";
 }
 

@@ -48,7 +48,9 @@ def main():
     with open(args.peer_json) as fh:
         peer = json.load(fh)
     with open(args.accuracy_json) as fh:
-        accuracy = json.load(fh)["max_displacement_error_m"]
+        accuracy_file = json.load(fh)
+    accuracy = accuracy_file["max_displacement_error_m"]
+    rhs_counts = accuracy_file.get("rhs_per_simulation", {})
 
     cpu = lambda name: c[name]["cpu_us"]
     rhs_chained = cpu("BM_RightHandSideChained")
@@ -84,6 +86,7 @@ def main():
         "sweep_jobs2_speedup": {k: v[1] / v[2] for k, v in sweep.items()},
         "cvode_ms": {e: v / 1e3 for e, v in cvode.items()},
         "accuracy_m": accuracy,
+        "rhs_counts": rhs_counts,
         "jet5_us": cpu("BM_SimulateJet5"),
         "stored_trace_us": cpu("BM_SimulateStoredTrace"),
         "nlopt_evaluation_us": cpu("BM_NloptEvaluation"),
@@ -136,6 +139,10 @@ def main():
         f"{accuracy['cvode_rtol_1e-10']:.1e} m | |",
         f"| CVODE 1e-10 (about RK4's accuracy) / RK4 | {cvode[10] / scalar['streaming']:.0f} x "
         f"slower | |",
+        "| right-hand sides per simulation: RK4 2 substeps / CVODE 1e-6 / 1e-8 / 1e-10 | "
+        + " / ".join(str(rhs_counts.get(k, "?")) for k in
+                     ("rk4_substeps_2", "cvode_rtol_1e-6", "cvode_rtol_1e-8", "cvode_rtol_1e-10"))
+        + " | |",
         f"| stored trace / Jet<5> / NLopt evaluation | {s['stored_trace_us']:.0f} / "
         f"{s['jet5_us']:.0f} / {s['nlopt_evaluation_us']:.0f} us | |",
     ]

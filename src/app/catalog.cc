@@ -61,12 +61,12 @@ CREATE INDEX IF NOT EXISTS runs_by_study ON runs(study);
 
 }  // namespace
 
-std::string UtcNow() {
+std::string UtcNow(const char* format) {
   const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
   std::tm tm{};
   gmtime_r(&now, &tm);
   char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  std::strftime(buf, sizeof buf, format, &tm);
   return buf;
 }
 

@@ -73,7 +73,7 @@ class Catalog {
   std::mutex mutex_;
 };
 
-// Current UTC time as 2026-12-14T21:45:00Z.
-std::string UtcNow();
+// Current UTC time, by default as 2026-12-14T21:45:00Z (strftime format).
+std::string UtcNow(const char* format = "%Y-%m-%dT%H:%M:%SZ");
 
 }  // namespace afcis

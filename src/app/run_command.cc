@@ -2,7 +2,6 @@
 
 #include <chrono>
 #include <cstdio>
-#include <ctime>
 
 #include "app/atomic_file.h"
 #include "app/catalog.h"
@@ -34,14 +33,6 @@ const char* KindName(StudyKind kind) {
   return "?";
 }
 
-std::string CompactUtc() {
-  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
-  std::tm tm{};
-  gmtime_r(&now, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y%m%dT%H%M%SZ", &tm);
-  return buf;
-}
 
 // The seed the run uses: --seed, else the study's [tune] or [sweep] seed.
 std::uint64_t EffectiveSeed(const Study& study, const RunOptions& options) {
@@ -124,7 +115,7 @@ RunSummary RunStudy(const Study& study, const RunOptions& options,
     catalog.ReopenRun(run);
   } else {
     // Unique in the catalogue and, without --out, as a directory name.
-    const std::string base_id = CompactUtc() + "-" + hash.substr(0, 8);
+    const std::string base_id = UtcNow("%Y%m%dT%H%M%SZ") + "-" + hash.substr(0, 8);
     summary.run_id = base_id;
     auto taken = [&] {
       return catalog.HasRunId(summary.run_id) ||
