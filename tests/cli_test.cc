@@ -68,6 +68,12 @@ TEST(Cli, SimulateWritesTraceSummaryAndPlot) {
   EXPECT_TRUE(summary["version"].contains("afcis"));
   for (const char* m : {"iso2631_wk_rms", "vdv", "settling_time", "mode_psd_db"})
     EXPECT_TRUE(summary["metrics"].contains(m)) << m;
+
+  // `afcis report` redraws the plot from its script and the run's data.
+  fs::remove(out / "signals.png");
+  const CliRun report = Afcis("report " + out.string());
+  EXPECT_EQ(report.status, 0) << report.output;
+  EXPECT_TRUE(fs::exists(out / "signals.png"));
 }
 
 TEST(Cli, SetOverridesAnyKeyAndValidatePrintsIt) {
@@ -101,7 +107,8 @@ TEST(Cli, BadInputExitsWithTwoAndNamesThePlace) {
 }
 
 TEST(Cli, HelpForEveryCommand) {
-  for (const char* cmd : {"--help", "simulate --help", "validate --help"}) {
+  for (const char* cmd : {"--help", "simulate --help", "validate --help", "run --help", "list --help",
+                          "report --help"}) {
     const CliRun run = Afcis(cmd);
     EXPECT_EQ(run.status, 0) << cmd;
     EXPECT_NE(run.output.find("Usage"), std::string::npos) << cmd << run.output;
