@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <functional>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -29,9 +30,9 @@ namespace fs = std::filesystem;
 using cli_test::FreshDir;
 using cli_test::Slurp;
 
-// Starts afcis with `args`, kills it with SIGKILL after `delay`; true if it was
-// still running (killed), false if it had finished.
-bool RunAndKill(const std::vector<std::string>& args, std::chrono::milliseconds delay) {
+// Starts afcis with `args` and kills it with SIGKILL once `ready()` holds
+// (polled every 2 ms, at most 20 s); true if it was still running then.
+bool RunAndKillWhen(const std::vector<std::string>& args, const std::function<bool()>& ready) {
   const pid_t child = fork();
   if (child == 0) {
     const int devnull = ::open("/dev/null", O_WRONLY);
@@ -43,11 +44,24 @@ bool RunAndKill(const std::vector<std::string>& args, std::chrono::milliseconds 
     execv(AFCIS_BINARY, argv.data());
     _exit(127);
   }
-  std::this_thread::sleep_for(delay);
+  for (int i = 0; i < 10000 && !ready(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(2));
   kill(child, SIGKILL);
   int status = 0;
   waitpid(child, &status, 0);
   return WIFSIGNALED(status);
+}
+
+// Evaluations stored so far for `study` (0 while the catalogue does not exist).
+long Stored(const fs::path& catalog, const std::string& study) {
+  if (!fs::exists(catalog)) return 0;
+  try {
+    Catalog c(catalog);
+    long n = 0;
+    for (const RunRow& r : c.ListRuns(study)) n += r.evaluations;
+    return n;
+  } catch (const std::exception&) {
+    return 0;  // the writer holds a lock: try again
+  }
 }
 
 int Afcis(const std::string& args) { return cli_test::Afcis(args + " --quiet").status; }
@@ -62,27 +76,34 @@ TEST(CrashSafety, TwentyKillsLoseAndDuplicateNothing) {
          "[[sweep.variables]]\npath = \"shaper.frequency\"\nlower = 0.9\nupper = 1.7\n";
   std::ofstream(dir / "tune.toml")
       << "[study]\nname = \"kill_tune\"\nkind = \"tune\"\n[shaper]\ntype = \"zvd\"\n"
-         "[tune]\nalgorithm = \"LN_SBPLX\"\nmax_evals = 400\nstarts = 4\n"
+         "[tune]\nalgorithm = \"LN_SBPLX\"\nmax_evals = 2000\nstarts = 4\nftol_rel = 0.0\nxtol_rel = 0.0\n"
          "[[tune.variables]]\npath = \"controller.kp\"\nlower = 5000.0\nupper = 60000.0\nscale = \"log\"\n"
          "[[tune.variables]]\npath = \"shaper.frequency\"\nlower = 0.8\nupper = 2.5\n";
   const std::string results = (dir / "results").string();
   const std::string sweep = (dir / "sweep.toml").string(), tune = (dir / "tune.toml").string();
-  std::uniform_int_distribution<int> delay_ms(60, 400);
+  const fs::path catalog_file = dir / "results/catalog.sqlite";
 
   int kills = 0;
-  // 12 kills of one sweep, resumed each time.
+  // 12 kills of one sweep, resumed each time, each after a seeded random number
+  // (8 to 100) of further points has been committed.
+  std::uniform_int_distribution<long> more_points(8, 100);
   for (int k = 0; k < 12; ++k) {
     std::vector<std::string> args{"run", sweep, "--jobs", "2", "--results", results};
     if (k > 0) args.push_back("--resume");
-    kills += RunAndKill(args, std::chrono::milliseconds(delay_ms(rng)));
-    Catalog c(dir / "results/catalog.sqlite");
+    const long target = Stored(catalog_file, "kill_sweep") + more_points(rng);
+    kills += RunAndKillWhen(args, [&] { return Stored(catalog_file, "kill_sweep") >= target; });
+    Catalog c(catalog_file);
     ASSERT_EQ(c.IntegrityCheck(), "ok") << "after kill " << k;
   }
-  // 8 kills of tuning runs (a killed tuning run is not resumed: it stays
-  // "running" in the catalogue with the evaluations it committed).
-  for (int k = 0; k < 8; ++k)
-    kills += RunAndKill({"run", tune, "--jobs", "2", "--results", results},
-                        std::chrono::milliseconds(delay_ms(rng)));
+  // 8 kills of tuning runs, each after a seeded random number (1 to 300) of
+  // evaluations. A killed tuning run is not resumed: it stays "running" in
+  // the catalogue with the evaluations it committed.
+  std::uniform_int_distribution<long> evaluations(1, 300);
+  for (int k = 0; k < 8; ++k) {
+    const long target = Stored(catalog_file, "kill_tune") + evaluations(rng);
+    kills += RunAndKillWhen({"run", tune, "--jobs", "2", "--results", results},
+                            [&] { return Stored(catalog_file, "kill_tune") >= target; });
+  }
   EXPECT_EQ(kills, 20);
 
   ASSERT_EQ(Afcis("run " + sweep + " --jobs 2 --resume --results " + results), 0);

@@ -68,11 +68,7 @@ class QuarterCar {
     return (SuspensionForce(x) + ActuatorForce(x)) * inv_ms_;
   }
 
-  // Always inlined: the RK4 chain runs through it four times a step, and an
-  // out-of-line copy (which a large translation unit's inliner budget can leave,
-  // and the linker may then pick for every caller) moves each stage through memory.
-  [[gnu::always_inline]] void Derivative(const State<T>& x, const T& current, const T& zr,
-                                         State<T>& dx) const {
+  void Derivative(const State<T>& x, const T& current, const T& zr, State<T>& dx) const {
     using std::abs;
     using std::sqrt;
     const T fa = ActuatorForce(x);

@@ -10,6 +10,11 @@
 // loops into 2-wide pairs that reload the derivative's scalar stores as vectors,
 // and every failed store-to-load forward lands on that chain (about 30 % slower).
 // The sum k1 + 2 k2 + 2 k3 + k4 is accumulated stage by stage, in the same order.
+// Rk4Step is flattened (all it calls inlined into it): in a large translation
+// unit the inliner's budget can otherwise leave Derivative out of line, and the
+// linker may pick that copy of the template for every caller (45 % slower).
+// Forcing only Derivative inline left the Jet operators out of line instead (the
+// Jet simulation 4 times slower).
 #pragma once
 
 #include <utility>
@@ -26,8 +31,8 @@ inline void ForEachStateIndex(F&& f) {
 }
 
 template <typename T>
-void Rk4Step(const QuarterCar<T>& plant, State<T>& x, const T& current, double zr_start,
-             double zr_mid, double zr_end, double h) {
+[[gnu::flatten]] void Rk4Step(const QuarterCar<T>& plant, State<T>& x, const T& current,
+                              double zr_start, double zr_mid, double zr_end, double h) {
   const double half_h = 0.5 * h;
   const double sixth_h = h / 6.0;
   const State<T> x0 = x;
