@@ -9,7 +9,7 @@
 //   Simulate/*             one simulation: the public streaming path
 //                          (SimulateMetrics), the kernel with metrics whose tables
 //                          are reused, the kernel alone, a stored trace, CVODE, Jet
-//   Batch*                 B lanes in one SimulateBatch; counters give us per simulation
+//   Batch*                 B lanes in one SimulateBatch (sims = B)
 //   NloptEvaluation        one evaluation of the tune_afcis problem inside Search
 //   Sweep1000              1000 points, ParallelFor over --jobs threads (real time)
 // Counters: rhs_per_sim (right-hand sides per simulation) and sims (simulations,
@@ -57,7 +57,7 @@ void SetSimulationCounters(benchmark::State& state, const SimulationConfig& conf
 
 // StreamingMetrics for one configuration. SimulateMetrics builds one per run;
 // its constructor computes the Hann window and the DFT tables (3 x 4096 cosines
-// and sines, about 0.3 ms), so a caller that runs many simulations with the same
+// and sines, about 0.1 ms), so a caller that runs many simulations with the same
 // metric context copies a prototype instead: copy-assignment into an object of
 // the same size reuses its storage, and a fresh copy behaves as a fresh object.
 StreamingMetrics MakeStreamingMetrics(const SimulationConfig& config, const Road& road,
