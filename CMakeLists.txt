@@ -63,6 +63,12 @@ add_library(afcis_tuners STATIC ${AFCIS_TUNERS_SOURCES})
 target_include_directories(afcis_tuners PUBLIC .)
 target_link_libraries(afcis_tuners PUBLIC afcis_objectives NLopt::nlopt Ceres::ceres Threads::Threads
   Boost::headers)
+if(AFCIS_SANITIZE)
+  # The Ceres fit instantiates Jet templates by the thousand: instrumented and with
+  # debug info it takes over 15 minutes to compile on two cores. Everything else
+  # stays instrumented; the fit's own tests run in the plain build.
+  set_source_files_properties(tuners/hydraulic_fit.cc PROPERTIES COMPILE_OPTIONS "-fno-sanitize=all;-g0")
+endif()
 
 # Study files, results, reports: everything the CLI does, as a library the tests link.
 file(GLOB AFCIS_APP_SOURCES CONFIGURE_DEPENDS src/app/*.cc)
