@@ -166,7 +166,9 @@ std::string GitCommit(const fs::path& dir) {
   std::string commit = ok ? std::string(buf) : "unknown";
   while (!commit.empty() && std::isspace(static_cast<unsigned char>(commit.back()))) commit.pop_back();
   if (commit.empty()) return "unknown";
-  const std::string dirty = "git -C '" + dir.string() + "' status --porcelain --untracked-files=no 2>/dev/null";
+  // Source changes only: the run's own outputs under results/ are being rewritten now.
+  const std::string dirty = "git -C '" + dir.string() +
+                            "' status --porcelain --untracked-files=no -- \":(top)\" \":(top,exclude)results\" 2>/dev/null";
   FILE* d = popen(dirty.c_str(), "r");
   const bool changed = d && std::fgets(buf, sizeof buf, d) != nullptr;
   if (d) pclose(d);
