@@ -40,6 +40,9 @@ if(AFCIS_SANITIZE)
   target_compile_options(afcis_warnings INTERFACE -fsanitize=address,undefined
     -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   target_link_options(afcis_warnings INTERFACE -fsanitize=address,undefined)
+  # Eigen picks its allocator by __SANITIZE_ADDRESS__; the one file built without
+  # ASan below must pick the same one, or a matrix it allocates is freed wrongly.
+  target_compile_definitions(afcis_warnings INTERFACE EIGEN_MALLOC_ALREADY_ALIGNED=0)
 endif()
 
 # Simulation kernel: model, control, road, sim, signal.
@@ -64,9 +67,9 @@ target_include_directories(afcis_tuners PUBLIC .)
 target_link_libraries(afcis_tuners PUBLIC afcis_objectives NLopt::nlopt Ceres::ceres Threads::Threads
   Boost::headers)
 if(AFCIS_SANITIZE)
-  # The Ceres fit instantiates Jet templates by the thousand: instrumented and with
-  # debug info it takes over 15 minutes to compile on two cores. Everything else
-  # stays instrumented; the fit's own tests run in the plain build.
+  # The Ceres fit instantiates the kernel on Jet by the thousand: instrumented,
+  # GCC takes over 15 minutes on it on two cores. It stays uninstrumented (the
+  # code it runs is the same kernel the other tests check instrumented).
   set_source_files_properties(tuners/hydraulic_fit.cc PROPERTIES COMPILE_OPTIONS "-fno-sanitize=all;-g0")
 endif()
 
@@ -97,7 +100,11 @@ if(AFCIS_BUILD_TESTS)
     AFCIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" AFCIS_BINARY="$<TARGET_FILE:afcis>")
   add_dependencies(afcis_tests afcis)
   include(GoogleTest)
-  gtest_discover_tests(afcis_tests DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(afcis_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+  if(AFCIS_SANITIZE)
+    # As tuners/hydraulic_fit.cc above: the whole kernel on Jet.
+    set_source_files_properties(tests/jet_derivative_test.cc PROPERTIES COMPILE_OPTIONS "-fno-sanitize=all;-g0")
+  endif()
 endif()
 
 if(AFCIS_BUILD_BENCH AND EXISTS ${PROJECT_SOURCE_DIR}/bench/CMakeLists.txt)

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <mutex>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -16,6 +18,29 @@ namespace {
 [[noreturn]] void ThrowTooManyRows(long sample_count) {
   throw std::length_error("StreamingMetrics: more rows added than the announced sample_count " +
                           std::to_string(sample_count));
+}
+
+// The window and twiddle tables of one segment length, built once per process:
+// a sweep's simulations all share the same few lengths, and the 3 L cosines and
+// sines cost more than the metrics themselves.
+std::shared_ptr<const SegmentTables> TablesFor(int length) {
+  static std::mutex mutex;
+  static std::map<int, std::shared_ptr<const SegmentTables>> cache;
+  std::lock_guard lock(mutex);
+  std::shared_ptr<const SegmentTables>& entry = cache[length];
+  if (!entry) {
+    auto t = std::make_shared<SegmentTables>();
+    t->window = HannWindow(length);
+    for (double v : t->window) t->window_power += v * v;
+    t->cos.resize(length);
+    t->sin.resize(length);
+    for (int n = 0; n < length; ++n) {
+      t->cos[n] = std::cos(2.0 * std::numbers::pi * n / length);
+      t->sin[n] = std::sin(2.0 * std::numbers::pi * n / length);
+    }
+    entry = std::move(t);
+  }
+  return entry;
 }
 
 }  // namespace
@@ -34,14 +59,7 @@ StreamingMetrics::StreamingMetrics(const MetricContext& ctx, long sample_count)
   segments_ = WelchSegmentCount(sample_count, length_);
   if (segments_ == 0) return;
   step_ = WelchStep(length_);
-  window_ = HannWindow(length_);
-  for (double v : window_) window_power_ += v * v;
-  cos_.resize(length_);
-  sin_.resize(length_);
-  for (int n = 0; n < length_; ++n) {
-    cos_[n] = std::cos(2.0 * std::numbers::pi * n / length_);
-    sin_[n] = std::sin(2.0 * std::numbers::pi * n / length_);
-  }
+  tables_ = TablesFor(length_);
   const BinRange band =
       BandBins(WelchFrequencies(length_, ctx.rate), ctx.psd.band_low, ctx.psd.band_high);
   first_bin_ = band.first;
@@ -88,13 +106,17 @@ void StreamingMetrics::AddToSegments(long row_index, double x) {
   const long oldest = row_index < length_ ? 0 : (row_index - length_) / step_ + 1;
   for (long j = oldest; j <= newest; ++j) {
     const long n = row_index - j * step_;
-    const double wx = window_[n] * x;
+    const SegmentTables& t = *tables_;
+    const double wx = t.window[n] * x;
     std::vector<double>& re = re_[j % kSlots];
     std::vector<double>& im = im_[j % kSlots];
+    // Table index (k n) mod L for k = first_bin_ + b, stepped by n from bin to bin.
+    long index = (static_cast<long>(first_bin_) * n) % length_;
     for (int b = 0; b < bins_; ++b) {
-      const long index = (static_cast<long>(first_bin_ + b) * n) % length_;
-      re[b] += wx * cos_[index];
-      im[b] -= wx * sin_[index];
+      re[b] += wx * t.cos[index];
+      im[b] -= wx * t.sin[index];
+      index += n;
+      if (index >= length_) index -= length_;
     }
     if (n == length_ - 1) {
       for (int b = 0; b < bins_; ++b) {
@@ -135,7 +157,7 @@ Metrics StreamingMetrics::Finish() const {
   double peak = 0.0;
   for (int b = 0; b < bins_ && completed_ > 0; ++b) {
     const double density =
-        power_[b] * (WelchBinScale(first_bin_ + b, length_, ctx_.rate, window_power_) /
+        power_[b] * (WelchBinScale(first_bin_ + b, length_, ctx_.rate, tables_->window_power) /
                      static_cast<double>(completed_));
     peak = std::max(peak, density);
   }

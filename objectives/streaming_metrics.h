@@ -21,6 +21,7 @@
 #pragma once
 
 #include <array>
+#include <memory>
 #include <vector>
 
 #include "objectives/metrics.h"
@@ -28,6 +29,12 @@
 #include "sim/trace.h"
 
 namespace afcis {
+
+// Hann window, its power sum, and cos/sin(2 pi n / L) of one segment length L.
+struct SegmentTables {
+  std::vector<double> window, cos, sin;
+  double window_power = 0;
+};
 
 class StreamingMetrics {
  public:
@@ -66,8 +73,7 @@ class StreamingMetrics {
   int length_ = 0, step_ = 0;
   long segments_ = 0, completed_ = 0;
   int first_bin_ = 0, bins_ = 0;
-  double window_power_ = 0;
-  std::vector<double> window_, cos_, sin_;
+  std::shared_ptr<const SegmentTables> tables_;  // shared by all metrics of this length
   std::array<std::vector<double>, kSlots> re_, im_;  // per open segment, per band bin
   std::vector<double> power_;                        // sum over completed segments
 };

@@ -1,8 +1,7 @@
-// The sampled-data simulator: trace contract, integrator agreement, derivatives
-// through the templated RK4, AFC decoupling, divergence handling.
+// The sampled-data simulator: trace contract, integrator agreement, AFC
+// decoupling, divergence handling. Derivatives through RK4: jet_derivative_test.
 #include "sim/simulator.h"
 
-#include <ceres/jet.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -83,37 +82,6 @@ TEST(Simulator, Rk4ConvergesAtFourthOrder) {
   // Halving the step divides the error by about 2^4 = 16.
   EXPECT_GT(e1 / e2, 10.0);
   EXPECT_LT(e1 / e2, 22.0);
-}
-
-TEST(Simulator, JetDerivativeOfAMetricMatchesCentralDifference) {
-  using Jet = ceres::Jet<double, 1>;
-  SimulationConfig config;
-  config.simulation.duration = 2.0;
-  const Road road = MakeRoad(config.road);
-  const ImpulseSequence shaper = DesignShaper(config.shaper);
-  // d rms_body_acc / d ln(alpha) by forward-mode autodiff.
-  ActuatorParams<Jet> actuator = config.actuator.Cast<Jet>();
-  actuator.alpha = Jet(config.actuator.alpha, 0) * 1.0;
-  actuator.alpha.v[0] = config.actuator.alpha;
-  Jet sum(0.0);
-  long n = 0;
-  const auto outcome = SimulateRk4<Jet>(config, actuator, road, shaper, [&](const TraceRow<Jet>& r) {
-    sum += r.body_acc_mps2 * r.body_acc_mps2;
-    ++n;
-  });
-  ASSERT_FALSE(outcome.diverged);
-  const Jet rms = sqrt(sum / double(n));
-
-  auto rms_at = [&](double scale) {
-    SimulationConfig c = config;
-    c.actuator.alpha *= scale;
-    return RmsBodyAcc(SimulateTrace(c).trace);
-  };
-  const double h = 1e-5;
-  const double fd = (rms_at(std::exp(h)) - rms_at(std::exp(-h))) / (2 * h);
-  EXPECT_NEAR(rms.a, rms_at(1.0), 1e-12);
-  EXPECT_NEAR(rms.v[0], fd, 1e-5 * std::abs(fd) + 1e-9);
-  EXPECT_GT(std::abs(fd), 1e-6);  // alpha matters to the metric
 }
 
 TEST(Simulator, AfcWithTrueMassLowersBodyAccelerationAgainstPd) {

@@ -173,11 +173,10 @@ std::vector<std::vector<double>> LatinHypercube(int count, int dim, std::uint64_
   return points;
 }
 
-SearchResult Search(const SearchProblem& problem, const std::vector<SearchVariable>& variables,
-                    const SearchSettings& settings, const std::atomic<bool>* interrupted,
-                    const std::function<void(const EvaluationRecord&)>& on_evaluation) {
-  const unsigned n = static_cast<unsigned>(variables.size());
-  if (n == 0) throw std::invalid_argument("tune: no [[tune.variables]]");
+namespace {
+
+void Validate(const std::vector<SearchVariable>& variables, const SearchSettings& settings) {
+  if (variables.empty()) throw std::invalid_argument("tune: no [[tune.variables]]");
   for (const SearchVariable& v : variables) {
     if (!(v.lower < v.upper))
       throw std::invalid_argument("tune variable " + v.name + ": lower must be < upper");
@@ -186,68 +185,99 @@ SearchResult Search(const SearchProblem& problem, const std::vector<SearchVariab
     if (!(v.initial >= v.lower && v.initial <= v.upper))
       throw std::invalid_argument("tune variable " + v.name + ": initial outside [lower, upper]");
   }
-  const nlopt_algorithm algorithm = AlgorithmOf(settings.algorithm);
-  const bool needs_local = NeedsLocalOptimizer(settings.algorithm);
-  const nlopt_algorithm local = needs_local ? AlgorithmOf(settings.local_algorithm) : algorithm;
+  AlgorithmOf(settings.algorithm);
+  if (NeedsLocalOptimizer(settings.algorithm)) AlgorithmOf(settings.local_algorithm);
   if (settings.max_evals < 1) throw std::invalid_argument("tune.max_evals must be >= 1");
   if (settings.starts < 1) throw std::invalid_argument("tune.starts must be >= 1");
+}
+
+bool NativeConstraints(const SearchProblem& problem, const SearchSettings& settings) {
+  return problem.constraint_count > 0 && SupportsInequalityConstraints(settings.algorithm);
+}
+
+}  // namespace
+
+StartRun RunStart(const SearchProblem& problem, const std::vector<SearchVariable>& variables,
+                  const SearchSettings& settings, int s, const std::atomic<bool>* interrupted,
+                  const std::function<void(const EvaluationRecord&)>& on_evaluation) {
+  Validate(variables, settings);
+  if (s < 0 || s >= settings.starts) throw std::invalid_argument("search: no start " + std::to_string(s));
+  const unsigned n = static_cast<unsigned>(variables.size());
+  std::vector<double> u0;
+  if (s == 0) {
+    for (const SearchVariable& v : variables) u0.push_back(ToU(v, v.initial));
+  } else {
+    u0 = LatinHypercube(settings.starts - 1, static_cast<int>(n), settings.seed)[s - 1];
+  }
+
+  StartContext c;
+  c.problem = &problem;
+  c.variables = &variables;
+  c.settings = &settings;
+  c.interrupted = interrupted;
+  c.on_evaluation = &on_evaluation;
+  c.native = NativeConstraints(problem, settings);
+  c.start = s;
+  // NLopt's generator is per thread: seed it for this start only.
+  nlopt_srand(static_cast<unsigned long>(settings.seed + 7919 * s));
+  OptPtr opt = MakeOptimizer(AlgorithmOf(settings.algorithm), n, settings);
+  OptPtr local_opt(nullptr, &nlopt_destroy);
+  if (NeedsLocalOptimizer(settings.algorithm)) {
+    local_opt = MakeOptimizer(AlgorithmOf(settings.local_algorithm), n, settings);
+    Check(nlopt_set_local_optimizer(opt.get(), local_opt.get()), "local optimiser");
+  }
+  c.opt = opt.get();
+  Check(nlopt_set_maxeval(opt.get(), static_cast<int>(settings.max_evals)), "max_evals");
+  if (settings.max_time > 0) Check(nlopt_set_maxtime(opt.get(), settings.max_time), "max_time");
+  Check(nlopt_set_initial_step1(opt.get(), 0.1), "initial step");
+  Check(nlopt_set_min_objective(opt.get(), &ObjectiveCallback, &c), "objective");
+  if (c.native) {
+    const std::vector<double> tol(problem.constraint_count, 1e-9);
+    Check(nlopt_add_inequality_mconstraint(opt.get(), problem.constraint_count, &ConstraintCallback, &c,
+                                           tol.data()),
+          "constraints");
+  }
+  std::vector<double> u = u0;
+  double f = 0;
+  const nlopt_result code = nlopt_optimize(opt.get(), u.data(), &f);
+  if (c.error) std::rethrow_exception(c.error);
+
+  StartRun run;
+  run.outcome.start = s;
+  for (unsigned i = 0; i < n; ++i) run.outcome.x0.push_back(ToX(variables[i], u0[i]));
+  run.outcome.nlopt_code = code;
+  run.outcome.message = NloptResultMessage(code);
+  run.outcome.evaluations = static_cast<long>(c.history.size());
+  run.history = std::move(c.history);
+  run.interrupted = c.was_interrupted;
+  return run;
+}
+
+SearchResult Search(const SearchProblem& problem, const std::vector<SearchVariable>& variables,
+                    const SearchSettings& settings, const std::atomic<bool>* interrupted,
+                    const std::function<void(const EvaluationRecord&)>& on_evaluation,
+                    const StartRunner& runner) {
+  Validate(variables, settings);
+  std::vector<StartRun> runs;
+  if (runner) {
+    runs = runner(settings.starts);
+  } else {
+    runs.resize(settings.starts);
+    ParallelFor(settings.starts, settings.jobs, [&](long s) {
+      runs[s] = RunStart(problem, variables, settings, static_cast<int>(s), interrupted, on_evaluation);
+    });
+  }
+  std::sort(runs.begin(), runs.end(),
+            [](const StartRun& a, const StartRun& b) { return a.outcome.start < b.outcome.start; });
+  if (static_cast<int>(runs.size()) != settings.starts)
+    throw std::logic_error("search: the start runner returned the wrong number of starts");
 
   SearchResult result;
-  result.native_constraints =
-      problem.constraint_count > 0 && SupportsInequalityConstraints(settings.algorithm);
-
-  // Start 0 at the initial point, the others from the design.
-  std::vector<std::vector<double>> u0(settings.starts);
-  for (unsigned i = 0; i < n; ++i) u0[0].push_back(ToU(variables[i], variables[i].initial));
-  const auto design = LatinHypercube(settings.starts - 1, static_cast<int>(n), settings.seed);
-  for (int s = 1; s < settings.starts; ++s) u0[s] = design[s - 1];
-
-  std::vector<StartContext> contexts(settings.starts);
-  result.starts.resize(settings.starts);
-  ParallelFor(settings.starts, settings.jobs, [&](long s) {
-    StartContext& c = contexts[s];
-    c.problem = &problem;
-    c.variables = &variables;
-    c.settings = &settings;
-    c.interrupted = interrupted;
-    c.on_evaluation = &on_evaluation;
-    c.native = result.native_constraints;
-    c.start = static_cast<int>(s);
-    // NLopt's generator is per thread: seed it for this start only.
-    nlopt_srand(static_cast<unsigned long>(settings.seed + 7919 * s));
-    OptPtr opt = MakeOptimizer(algorithm, n, settings);
-    OptPtr local_opt(nullptr, &nlopt_destroy);
-    if (needs_local) {
-      local_opt = MakeOptimizer(local, n, settings);
-      Check(nlopt_set_local_optimizer(opt.get(), local_opt.get()), "local optimiser");
-    }
-    c.opt = opt.get();
-    Check(nlopt_set_maxeval(opt.get(), static_cast<int>(settings.max_evals)), "max_evals");
-    if (settings.max_time > 0) Check(nlopt_set_maxtime(opt.get(), settings.max_time), "max_time");
-    Check(nlopt_set_initial_step1(opt.get(), 0.1), "initial step");
-    Check(nlopt_set_min_objective(opt.get(), &ObjectiveCallback, &c), "objective");
-    if (result.native_constraints) {
-      const std::vector<double> tol(problem.constraint_count, 1e-9);
-      Check(nlopt_add_inequality_mconstraint(opt.get(), problem.constraint_count,
-                                             &ConstraintCallback, &c, tol.data()),
-            "constraints");
-    }
-    std::vector<double> u = u0[s];
-    double f = 0;
-    const nlopt_result code = nlopt_optimize(opt.get(), u.data(), &f);
-    c.opt = nullptr;
-    if (c.error) std::rethrow_exception(c.error);
-    StartOutcome& out = result.starts[s];
-    out.start = static_cast<int>(s);
-    for (unsigned i = 0; i < n; ++i) out.x0.push_back(ToX(variables[i], u0[s][i]));
-    out.nlopt_code = code;
-    out.message = NloptResultMessage(code);
-    out.evaluations = static_cast<long>(c.history.size());
-  });
-
-  for (StartContext& c : contexts) {
-    result.interrupted = result.interrupted || c.was_interrupted;
-    for (EvaluationRecord& rec : c.history) result.history.push_back(std::move(rec));
+  result.native_constraints = NativeConstraints(problem, settings);
+  for (StartRun& run : runs) {
+    result.interrupted = result.interrupted || run.interrupted;
+    result.starts.push_back(std::move(run.outcome));
+    for (EvaluationRecord& rec : run.history) result.history.push_back(std::move(rec));
   }
   if (result.history.empty()) throw std::runtime_error("search: no evaluation was made");
   const EvaluationRecord* best = &result.history.front();

@@ -11,7 +11,8 @@
 //   merit = f + penalty_weight * sum_c max(0, g_c).
 // The best point is the feasible evaluation with the lowest objective; if none
 // is feasible, the one with the lowest merit. Ties go to the earlier start,
-// then the earlier evaluation, so the result does not depend on `jobs`.
+// then the earlier evaluation. A start depends on its index alone, so the
+// result does not depend on `jobs` or on where the starts ran (StartRunner).
 #pragma once
 
 #include <atomic>
@@ -74,6 +75,13 @@ struct StartOutcome {
   long evaluations = 0;
 };
 
+// One start's NLopt outcome and evaluations, wherever it ran.
+struct StartRun {
+  StartOutcome outcome;
+  std::vector<EvaluationRecord> history;  // ordered by index
+  bool interrupted = false;
+};
+
 struct SearchResult {
   std::vector<double> best_x;
   EvaluationRecord best;
@@ -89,12 +97,25 @@ bool SupportsInequalityConstraints(const std::string& name);
 bool NeedsLocalOptimizer(const std::string& name);
 std::string NloptResultMessage(int code);
 
+// Where the starts run: returns one StartRun per start 0..starts-1, in any
+// order. Unset: settings.jobs threads in this process (an MPI run hands the
+// starts to other ranks, which call RunStart).
+using StartRunner = std::function<std::vector<StartRun>(int starts)>;
+
 // Throws std::invalid_argument for a bad algorithm or variable; rethrows the
 // first exception thrown by problem.evaluate after stopping the search.
-// on_evaluation is called after every evaluation (from worker threads).
+// on_evaluation is called after every evaluation made in this process (from
+// worker threads); a runner reports the evaluations it brings back itself.
 SearchResult Search(const SearchProblem& problem, const std::vector<SearchVariable>& variables,
                     const SearchSettings& settings, const std::atomic<bool>* interrupted = nullptr,
-                    const std::function<void(const EvaluationRecord&)>& on_evaluation = {});
+                    const std::function<void(const EvaluationRecord&)>& on_evaluation = {},
+                    const StartRunner& runner = {});
+
+// Start s of that search alone: start 0 from the variables' initial values,
+// start s > 0 from point s-1 of the seeded design; NLopt seeded per start.
+StartRun RunStart(const SearchProblem& problem, const std::vector<SearchVariable>& variables,
+                  const SearchSettings& settings, int s, const std::atomic<bool>* interrupted = nullptr,
+                  const std::function<void(const EvaluationRecord&)>& on_evaluation = {});
 
 // Seeded Latin hypercube of `count` points in [0, 1]^dim (cell centres jittered).
 std::vector<std::vector<double>> LatinHypercube(int count, int dim, std::uint64_t seed);

@@ -12,9 +12,11 @@
 
 #include "app/catalog.h"
 #include "app/gnuplot.h"
-#include "app/mpi_sweep.h"
+#include "app/mpi_farm.h"
 #include "app/run_command.h"
 #include "app/simulate_command.h"
+#include "app/sweep_command.h"
+#include "app/tune_command.h"
 #include "app/study_error.h"
 #include "app/study_file.h"
 #include "tuners/parallel_for.h"
@@ -75,9 +77,13 @@ int Simulate(const Options& o) {
 int Run(const Options& o, bool seed_given, const afcis::MpiSession& mpi) {
   const Study study = afcis::LoadStudy(o.study, o.overrides);
   const bool sweep = study.meta.kind == afcis::StudyKind::kSweep;
+  const bool tune = study.meta.kind == afcis::StudyKind::kTune;
+  const std::optional<std::uint64_t> seed = seed_given ? std::optional(o.seed) : std::nullopt;
   if (mpi.rank() > 0) {
-    // Workers compute sweep chunks for rank 0; other kinds run on rank 0 alone.
-    if (sweep) afcis::RunSweepWorker(study);
+    // Workers compute sweep chunks and tuning starts for rank 0; other kinds
+    // run on rank 0 alone.
+    if (sweep) afcis::RunSweepWorker(study, seed);
+    if (tune) afcis::RunTuneWorker(study, seed);
     return 0;
   }
   afcis::RunOptions run;
@@ -85,10 +91,10 @@ int Run(const Options& o, bool seed_given, const afcis::MpiSession& mpi) {
   run.results_root = o.results;
   run.jobs = o.jobs > 0 ? o.jobs : afcis::DefaultJobs();
   run.resume = o.resume;
-  if (seed_given) run.seed = o.seed;
+  run.seed = seed;
   run.quiet = o.quiet;
   run.command_line = o.command_line;
-  if (sweep && mpi.size() > 1) run.chunk_runner = afcis::MpiChunkRunner();
+  if ((sweep || tune) && mpi.size() > 1) run.farm = afcis::MpiFarm();
   // Ctrl-C: finish the evaluation in progress, keep the best so far, mark the run.
   std::signal(SIGINT, OnInterrupt);
   const afcis::RunSummary r = afcis::RunStudy(study, run, &g_interrupted);

@@ -139,7 +139,7 @@ RunSummary RunStudy(const Study& study, const RunOptions& options,
   ctx.interrupted = interrupted;
   ctx.command_line = options.command_line;
   ctx.resume = options.resume;
-  ctx.chunk_runner = options.chunk_runner;
+  ctx.farm = options.farm;
 
   const auto t0 = std::chrono::steady_clock::now();
   nlohmann::json result;

@@ -23,7 +23,7 @@ struct RunOptions {
   std::optional<std::uint64_t> seed;
   bool quiet = false;
   std::string command_line;  // as typed, for reports
-  ChunkRunner chunk_runner;  // sweeps across MPI ranks; unset: threads
+  Farm farm;  // sweeps and tuning starts across MPI ranks; unset: threads
 };
 
 struct RunSummary {

@@ -8,18 +8,17 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "app/catalog.h"
 
 namespace afcis {
 
-// How a sweep's chunks of point indices get computed: `compute` turns a chunk
-// into its rows, `store` takes them on the calling thread. Unset: ctx.jobs
-// threads in this process; an MPI run spreads the chunks over ranks.
-using ChunkRunner = std::function<void(
-    const std::vector<std::vector<long>>& chunks,
-    const std::function<std::vector<EvaluationRow>(const std::vector<long>&)>& compute,
-    const std::function<void(std::vector<EvaluationRow>)>& store)>;
+// Hands work items (lists of indices) to other processes and passes each
+// reply, as text (wire_format.h), to `take` on the calling thread. Set on
+// rank 0 of an MPI run (mpi_farm.h); unset: everything runs here on ctx.jobs threads.
+using Farm = std::function<void(const std::vector<std::vector<long>>& items,
+                                const std::function<void(const std::string& reply)>& take)>;
 
 struct RunContext {
   std::filesystem::path run_dir;   // results/<study>/<run-id>/ or --out
@@ -29,7 +28,7 @@ struct RunContext {
   const std::atomic<bool>* interrupted = nullptr;  // set by SIGINT; poll, then stop cleanly
   std::string command_line;        // as typed, for reports
   bool resume = false;             // --resume: continue the run in run_dir
-  ChunkRunner chunk_runner;        // sweeps: where chunks are computed
+  Farm farm;                       // sweep chunks and tuning starts on other ranks
 
   bool Interrupted() const { return interrupted && interrupted->load(std::memory_order_relaxed); }
 };

@@ -8,11 +8,13 @@
 
 #include "app/atomic_file.h"
 #include "app/gnuplot.h"
+#include "app/mpi_farm.h"
 #include "app/progress.h"
 #include "app/report_table.h"
 #include "app/study_error.h"
 #include "app/study_keys.h"
 #include "app/summary_json.h"
+#include "app/wire_format.h"
 #include "objectives/simulate_metrics.h"
 #include "tuners/parallel_for.h"
 
@@ -142,7 +144,8 @@ EvaluationRow EvaluateSweepPoint(const Study& study, const SweepSpec& spec, cons
 }
 
 json RunSweep(const Study& study, const RunContext& ctx, Catalog& catalog, long run) {
-  const SweepSpec spec = ReadSweepSpec(study);
+  SweepSpec spec = ReadSweepSpec(study);
+  if (ctx.seed) spec.design.seed = *ctx.seed;
   const std::vector<std::vector<double>> points = DesignPoints(spec.design, spec.variables);
   const long n = static_cast<long>(points.size());
   // Refuse bad points before running any (Nyquist, bands): bad input, not a failed run.
@@ -175,8 +178,8 @@ json RunSweep(const Study& study, const RunContext& ctx, Catalog& catalog, long 
     finished += static_cast<long>(rows.size());
     progress.Update(finished);
   };
-  if (ctx.chunk_runner) {
-    ctx.chunk_runner(chunks, compute, store);
+  if (ctx.farm) {
+    ctx.farm(chunks, [&](const std::string& reply) { store(DecodeRows(reply)); });
   } else {
     RunLocally(ctx, chunks, compute, store);
   }
@@ -247,6 +250,17 @@ json RunSweep(const Study& study, const RunContext& ctx, Catalog& catalog, long 
   md << t.Render() << "\nAll points: `points.csv`.\n\n" << (complete ? "![sweep](sweep.png)\n" : "");
   WriteFileAtomically(dir / "report.md", md.str());
   return summary;
+}
+
+void RunSweepWorker(const Study& study, std::optional<std::uint64_t> seed) {
+  SweepSpec spec = ReadSweepSpec(study);
+  if (seed) spec.design.seed = *seed;
+  const std::vector<std::vector<double>> points = DesignPoints(spec.design, spec.variables);
+  ServeMpiFarm([&](const std::vector<long>& chunk) {
+    std::vector<EvaluationRow> rows;
+    for (long i : chunk) rows.push_back(EvaluateSweepPoint(study, spec, points.at(i), i));
+    return EncodeRows(rows);
+  });
 }
 
 }  // namespace afcis

@@ -21,4 +21,8 @@ EvaluationRow EvaluateSweepPoint(const Study& study, const SweepSpec& spec,
 
 nlohmann::json RunSweep(const Study& study, const RunContext& ctx, Catalog& catalog, long run);
 
+// MPI ranks 1..N-1: compute the chunks rank 0 hands out (mpi_farm.h). `seed`
+// is --seed, which replaces sweep.seed as it does on rank 0.
+void RunSweepWorker(const Study& study, std::optional<std::uint64_t> seed);
+
 }  // namespace afcis

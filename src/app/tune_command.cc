@@ -7,12 +7,14 @@
 
 #include "app/atomic_file.h"
 #include "app/gnuplot.h"
+#include "app/mpi_farm.h"
 #include "app/progress.h"
 #include "app/report_table.h"
 #include "app/simulate_command.h"
 #include "app/study_keys.h"
 #include "app/summary_json.h"
 #include "app/tune_spec.h"
+#include "app/wire_format.h"
 
 namespace afcis {
 namespace {
@@ -79,23 +81,53 @@ Study TunedStudy(const Study& study, const TuneSpec& spec, const std::vector<dou
   return InterpretStudy(std::move(doc), study.source.string(), study.base_dir);
 }
 
+// What every process of a tuning run builds from the study: the search space,
+// the objective over the scenarios, and the problem NLopt minimises.
+class TuneProblem {
+ public:
+  TuneProblem(const Study& study, std::optional<std::uint64_t> seed, int jobs)
+      : spec(Spec(study, seed, jobs)), objective(spec.objective, Scenarios(spec), study.psd) {
+    problem.constraint_count = static_cast<int>(spec.objective.constraints.size());
+    problem.evaluate = [this](std::span<const double> x) {
+      const Evaluation e = objective.Evaluate(ApplyVariables(spec.scenarios, spec.variables, x));
+      return ProblemValue{e.objective, e.constraints, e.diverged_scenarios > 0, HistoryExtras(e)};
+    };
+  }
+  TuneProblem(const TuneProblem&) = delete;
+  TuneProblem& operator=(const TuneProblem&) = delete;
+
+  const TuneSpec spec;
+  const CompositeObjective objective;
+  SearchProblem problem;
+
+ private:
+  static TuneSpec Spec(const Study& study, std::optional<std::uint64_t> seed, int jobs) {
+    TuneSpec spec = ReadTuneSpec(study);
+    spec.search.jobs = jobs;
+    if (seed) spec.search.seed = *seed;
+    return spec;
+  }
+  static std::vector<Scenario> Scenarios(const TuneSpec& spec) {
+    std::vector<Scenario> scenarios;
+    for (const NamedStudy& s : spec.scenarios) scenarios.push_back({s.name, s.study.config});
+    return scenarios;
+  }
+};
+
 }  // namespace
 
+void RunTuneWorker(const Study& study, std::optional<std::uint64_t> seed) {
+  const TuneProblem tune(study, seed, 1);
+  ServeMpiFarm([&](const std::vector<long>& item) {
+    return EncodeStartRun(RunStart(tune.problem, tune.spec.variables, tune.spec.search,
+                                   static_cast<int>(item.at(0))));
+  });
+}
+
 nlohmann::json RunTune(const Study& study, const RunContext& ctx, Catalog& catalog, long run) {
-  TuneSpec spec = ReadTuneSpec(study);
-  spec.search.jobs = ctx.jobs;
-  if (ctx.seed) spec.search.seed = *ctx.seed;
-
-  std::vector<Scenario> scenarios;
-  for (const NamedStudy& s : spec.scenarios) scenarios.push_back({s.name, s.study.config});
-  const CompositeObjective objective(spec.objective, scenarios, study.psd);
-
-  SearchProblem problem;
-  problem.constraint_count = static_cast<int>(spec.objective.constraints.size());
-  problem.evaluate = [&](std::span<const double> x) {
-    const Evaluation e = objective.Evaluate(ApplyVariables(spec.scenarios, spec.variables, x));
-    return ProblemValue{e.objective, e.constraints, e.diverged_scenarios > 0, HistoryExtras(e)};
-  };
+  const TuneProblem tune(study, ctx.seed, ctx.jobs);
+  const TuneSpec& spec = tune.spec;
+  const CompositeObjective& objective = tune.objective;
 
   const long budget = spec.search.max_evals * spec.search.starts;
   Progress progress("tune " + study.meta.name, budget, ctx.quiet);
@@ -123,7 +155,22 @@ nlohmann::json RunTune(const Study& study, const RunContext& ctx, Catalog& catal
     progress.Update(done, best);
   };
   const auto start = std::chrono::steady_clock::now();
-  const SearchResult result = Search(problem, spec.variables, spec.search, ctx.interrupted, on_evaluation);
+  StartRunner runner;
+  if (ctx.farm) {
+    // Other ranks run the starts; their evaluations reach the catalogue here.
+    runner = [&](int starts) {
+      std::vector<std::vector<long>> items;
+      for (long s = 0; s < starts; ++s) items.push_back({s});
+      std::vector<StartRun> runs;
+      ctx.farm(items, [&](const std::string& reply) {
+        runs.push_back(DecodeStartRun(reply));
+        for (const EvaluationRecord& e : runs.back().history) on_evaluation(e);
+      });
+      return runs;
+    };
+  }
+  const SearchResult result =
+      Search(tune.problem, spec.variables, spec.search, ctx.interrupted, on_evaluation, runner);
   flush();
   progress.Finish();
   const double search_time =

@@ -16,4 +16,8 @@ namespace afcis {
 
 nlohmann::json RunTune(const Study& study, const RunContext& ctx, Catalog& catalog, long run);
 
+// MPI ranks 1..N-1: run the tuning starts rank 0 hands out (mpi_farm.h), one
+// at a time on one thread. `seed` is --seed, as on rank 0.
+void RunTuneWorker(const Study& study, std::optional<std::uint64_t> seed);
+
 }  // namespace afcis

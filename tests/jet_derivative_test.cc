@@ -1,0 +1,53 @@
+// Derivatives through the templated RK4 kernel: forward-mode autodiff with
+// ceres::Jet of a metric against a central difference of the double kernel.
+// (Own file: instantiating the whole kernel on Jet is the slowest thing the
+// sanitizer build compiles, so CMake builds this file uninstrumented there.)
+#include <ceres/jet.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sim/simulator.h"
+
+namespace afcis {
+namespace {
+
+double RmsBodyAcc(const Trace<double>& trace) {
+  double s = 0;
+  for (const auto& row : trace) s += row.body_acc_mps2 * row.body_acc_mps2;
+  return std::sqrt(s / trace.size());
+}
+
+TEST(JetDerivative, OfRmsBodyAccelerationMatchesCentralDifference) {
+  using Jet = ceres::Jet<double, 1>;
+  SimulationConfig config;
+  config.simulation.duration = 2.0;
+  const Road road = MakeRoad(config.road);
+  const ImpulseSequence shaper = DesignShaper(config.shaper);
+  // d rms_body_acc / d ln(alpha) by forward-mode autodiff.
+  ActuatorParams<Jet> actuator = config.actuator.Cast<Jet>();
+  actuator.alpha = Jet(config.actuator.alpha, 0) * 1.0;
+  actuator.alpha.v[0] = config.actuator.alpha;
+  Jet sum(0.0);
+  long n = 0;
+  const auto outcome = SimulateRk4<Jet>(config, actuator, road, shaper, [&](const TraceRow<Jet>& r) {
+    sum += r.body_acc_mps2 * r.body_acc_mps2;
+    ++n;
+  });
+  ASSERT_FALSE(outcome.diverged);
+  const Jet rms = sqrt(sum / double(n));
+
+  auto rms_at = [&](double scale) {
+    SimulationConfig c = config;
+    c.actuator.alpha *= scale;
+    return RmsBodyAcc(SimulateTrace(c).trace);
+  };
+  const double h = 1e-5;
+  const double fd = (rms_at(std::exp(h)) - rms_at(std::exp(-h))) / (2 * h);
+  EXPECT_NEAR(rms.a, rms_at(1.0), 1e-12);
+  EXPECT_NEAR(rms.v[0], fd, 1e-5 * std::abs(fd) + 1e-9);
+  EXPECT_GT(std::abs(fd), 1e-6);  // alpha matters to the metric
+}
+
+}  // namespace
+}  // namespace afcis
