@@ -2,6 +2,9 @@
 // millions of times (no stored trace), and the context any metric needs.
 #pragma once
 
+#include <span>
+#include <vector>
+
 #include "objectives/metrics.h"
 #include "sim/simulator.h"
 
@@ -19,5 +22,13 @@ struct MetricRun {
 MetricRun SimulateMetrics(const SimulationConfig& config, const PsdOptions& psd,
                           const Road& road, const ImpulseSequence& shaper);
 MetricRun SimulateMetrics(const SimulationConfig& config, const PsdOptions& psd);
+
+// Runs of many configurations on one road, each bit for bit
+// SimulateMetrics(configs[i], psd, road, shapers[i]): consecutive configurations
+// that can share a batch (sim/batch_simulator.h) advance together, up to
+// kBatchLanes8 at a time; the others (CVODE, sensor models) run alone.
+std::vector<MetricRun> SimulateMetricsBatched(std::span<const SimulationConfig> configs,
+                                              const PsdOptions& psd, const Road& road,
+                                              std::span<const ImpulseSequence> shapers);
 
 }  // namespace afcis

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "objectives/simulate_metrics.h"
 #include "sim/simulator.h"
 
 namespace afcis {
@@ -217,6 +218,32 @@ TEST(BatchSimulator, SaysWhyConfigurationsCannotShareABatch) {
   EXPECT_THROW(
       SimulateBatch<kBatchLanes4>(too_many, road, five, [](int, const TraceRow<double>&) {}),
       std::invalid_argument);
+}
+
+// What sweeps call: groups of batchable neighbours, the rest alone, every
+// configuration's metrics and outcome those of SimulateMetrics.
+TEST(BatchSimulator, BatchedMetricsOfMixedNeighboursEqualSimulateMetricsBitForBit) {
+  SimulationConfig base;
+  base.simulation.duration = 2.0;
+  std::vector<SimulationConfig> configs = MixedLanes(base);  // one batch of 8
+  for (const SimulationConfig& c : MixedLanes(base)) configs.push_back(c);
+  configs[9].simulation.integrator = Integrator::kCvode;  // alone, splits the second group
+  configs[12].controller.type = ControllerType::kPassive;  // cannot share with an active lane
+  configs.push_back(base);                                 // a trailing partial group
+  const Road road = MakeRoad(base.road);
+  std::vector<ImpulseSequence> shapers;
+  for (const SimulationConfig& c : configs) shapers.push_back(DesignShaper(c.shaper));
+  const std::vector<MetricRun> batched = SimulateMetricsBatched(configs, PsdOptions{}, road, shapers);
+  ASSERT_EQ(batched.size(), configs.size());
+  for (std::size_t i = 0; i < configs.size(); ++i) {
+    const MetricRun one = SimulateMetrics(configs[i], PsdOptions{}, road, shapers[i]);
+    EXPECT_EQ(batched[i].outcome.rows, one.outcome.rows) << i;
+    EXPECT_EQ(batched[i].outcome.diverged, one.outcome.diverged) << i;
+    for (const MetricInfo& m : kMetricTable)
+      EXPECT_EQ(std::bit_cast<std::uint64_t>(batched[i].metrics.*m.member),
+                std::bit_cast<std::uint64_t>(one.metrics.*m.member))
+          << "configuration " << i << ", " << m.name;
+  }
 }
 
 }  // namespace

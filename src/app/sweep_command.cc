@@ -112,28 +112,8 @@ void PlotSweep(const fs::path& dir, const Study& study, const SweepSpec& spec) {
   RunGnuplot(dir, "sweep.gp");
 }
 
-}  // namespace
-
-EvaluationRow EvaluateSweepPoint(const Study& study, const SweepSpec& spec, const std::vector<double>& u,
-                                 long index) {
-  const SimulationConfig config = PointConfig(study.config, spec.variables, u);
-  Metrics metrics;
-  SimulationOutcome outcome;
-  double objective = std::nan("");
-  bool feasible;
-  if (spec.objective) {
-    const CompositeObjective obj(*spec.objective, {{"point", config}}, study.psd);
-    const Evaluation e = obj.Evaluate({config});
-    metrics = e.scenarios[0].metrics;
-    outcome = e.scenarios[0].outcome;
-    objective = e.objective;
-    feasible = e.feasible;
-  } else {
-    const MetricRun run = SimulateMetrics(config, study.psd);
-    metrics = run.metrics;
-    outcome = run.outcome;
-    feasible = !outcome.diverged;
-  }
+EvaluationRow RowOf(const SweepSpec& spec, const std::vector<double>& u, long index, const Metrics& metrics,
+                    const SimulationOutcome& outcome, double objective, bool feasible) {
   json m = json::object();
   for (const MetricInfo& info : spec.metrics) m[std::string(info.name)] = metrics.*info.member;
   if (outcome.diverged) {
@@ -141,6 +121,43 @@ EvaluationRow EvaluateSweepPoint(const Study& study, const SweepSpec& spec, cons
     m["divergence_reason"] = outcome.reason;
   }
   return {index, 0, PointParametersJson(spec.variables, u), objective, feasible, outcome.diverged, m.dump()};
+}
+
+bool RoadVaries(const SweepSpec& spec) {
+  return std::any_of(spec.variables.begin(), spec.variables.end(),
+                     [](const SweepVariable& v) { return v.path.rfind("road.", 0) == 0; });
+}
+
+}  // namespace
+
+std::vector<EvaluationRow> EvaluateSweepChunk(const Study& study, const SweepSpec& spec,
+                                              const std::vector<std::vector<double>>& points,
+                                              const std::vector<long>& chunk) {
+  std::vector<SimulationConfig> configs;
+  for (long i : chunk) configs.push_back(PointConfig(study.config, spec.variables, points.at(i)));
+  std::vector<EvaluationRow> rows;
+  if (spec.objective) {
+    for (std::size_t k = 0; k < chunk.size(); ++k) {
+      const CompositeObjective obj(*spec.objective, {{"point", configs[k]}}, study.psd);
+      const Evaluation e = obj.Evaluate({configs[k]});
+      rows.push_back(RowOf(spec, points[chunk[k]], chunk[k], e.scenarios[0].metrics, e.scenarios[0].outcome,
+                           e.objective, e.feasible));
+    }
+    return rows;
+  }
+  // Metrics only: neighbours on one road advance together in the batched kernel.
+  std::vector<MetricRun> runs;
+  if (RoadVaries(spec)) {
+    for (const SimulationConfig& c : configs) runs.push_back(SimulateMetrics(c, study.psd));
+  } else {
+    std::vector<ImpulseSequence> shapers;
+    for (const SimulationConfig& c : configs) shapers.push_back(DesignShaper(c.shaper));
+    runs = SimulateMetricsBatched(configs, study.psd, MakeRoad(study.config.road), shapers);
+  }
+  for (std::size_t k = 0; k < chunk.size(); ++k)
+    rows.push_back(RowOf(spec, points[chunk[k]], chunk[k], runs[k].metrics, runs[k].outcome, std::nan(""),
+                         !runs[k].outcome.diverged));
+  return rows;
 }
 
 json RunSweep(const Study& study, const RunContext& ctx, Catalog& catalog, long run) {
@@ -168,11 +185,7 @@ json RunSweep(const Study& study, const RunContext& ctx, Catalog& catalog, long 
   Progress progress("sweep " + study.meta.name, missing, ctx.quiet);
   long finished = 0;
   const auto start = std::chrono::steady_clock::now();
-  auto compute = [&](const std::vector<long>& chunk) {
-    std::vector<EvaluationRow> rows;
-    for (long i : chunk) rows.push_back(EvaluateSweepPoint(study, spec, points[i], i));
-    return rows;
-  };
+  auto compute = [&](const std::vector<long>& chunk) { return EvaluateSweepChunk(study, spec, points, chunk); };
   auto store = [&](std::vector<EvaluationRow> rows) {
     catalog.AddEvaluations(run, rows);
     finished += static_cast<long>(rows.size());
@@ -257,9 +270,7 @@ void RunSweepWorker(const Study& study, std::optional<std::uint64_t> seed) {
   if (seed) spec.design.seed = *seed;
   const std::vector<std::vector<double>> points = DesignPoints(spec.design, spec.variables);
   ServeMpiFarm([&](const std::vector<long>& chunk) {
-    std::vector<EvaluationRow> rows;
-    for (long i : chunk) rows.push_back(EvaluateSweepPoint(study, spec, points.at(i), i));
-    return EncodeRows(rows);
+    return EncodeRows(EvaluateSweepChunk(study, spec, points, chunk));
   });
 }
 

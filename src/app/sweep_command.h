@@ -15,9 +15,12 @@
 
 namespace afcis {
 
-// Simulates one point: its catalogue row (idx = point index).
-EvaluationRow EvaluateSweepPoint(const Study& study, const SweepSpec& spec,
-                                 const std::vector<double>& u, long index);
+// Simulates the points of one chunk: their catalogue rows (idx = point index).
+// Without an objective and with the road fixed, neighbouring points run in the
+// batched kernel (SimulateMetricsBatched): the same numbers, several at once.
+std::vector<EvaluationRow> EvaluateSweepChunk(const Study& study, const SweepSpec& spec,
+                                              const std::vector<std::vector<double>>& points,
+                                              const std::vector<long>& chunk);
 
 nlohmann::json RunSweep(const Study& study, const RunContext& ctx, Catalog& catalog, long run);
 
