@@ -55,11 +55,9 @@ void SetSimulationCounters(benchmark::State& state, const SimulationConfig& conf
   state.counters["sims"] = sims_per_iteration;
 }
 
-// StreamingMetrics for one configuration. SimulateMetrics builds one per run;
-// its constructor computes the Hann window and the DFT tables (3 x 4096 cosines
-// and sines, about 0.1 ms), so a caller that runs many simulations with the same
-// metric context copies a prototype instead: copy-assignment into an object of
-// the same size reuses its storage, and a fresh copy behaves as a fresh object.
+// StreamingMetrics for one configuration. SimulateMetrics builds one per run
+// (its Hann window and DFT tables are shared per segment length, built once);
+// the Reused cases copy a prototype instead, to show what construction costs.
 StreamingMetrics MakeStreamingMetrics(const SimulationConfig& config, const Road& road,
                                       const ImpulseSequence& shaper) {
   return StreamingMetrics(
@@ -281,24 +279,24 @@ BENCHMARK(BM_NloptEvaluation)->Unit(benchmark::kMillisecond);
 
 // A 1000-point sweep of the default study over a 40 x 25 grid of kp and M',
 // streaming metrics per point, ParallelFor over `jobs` threads as
-// `afcis run --jobs` does. Lanes > 1: consecutive points in SimulateBatch.
+// `afcis run --jobs` does, in chunks of 32 points (the sweep default).
+// Lanes > 1: each chunk through SimulateMetricsBatched, as sweeps run it.
 template <int Lanes>
 void RunSweep(int jobs, const std::vector<SimulationConfig>& points, const Road& road,
               const ImpulseSequence& shaper, std::vector<Metrics>& out) {
-  const long batches = (static_cast<long>(points.size()) + Lanes - 1) / Lanes;
-  ParallelFor(batches, jobs, [&](long b) {
-    const std::size_t begin = static_cast<std::size_t>(b) * Lanes;
-    const std::size_t count = std::min<std::size_t>(Lanes, points.size() - begin);
+  constexpr long kChunk = 32;
+  const long chunks = (static_cast<long>(points.size()) + kChunk - 1) / kChunk;
+  ParallelFor(chunks, jobs, [&](long c) {
+    const std::size_t begin = static_cast<std::size_t>(c) * kChunk;
+    const std::size_t count = std::min<std::size_t>(kChunk, points.size() - begin);
     if constexpr (Lanes == 1) {
-      out[begin] = SimulateMetrics(points[begin], PsdOptions{}, road, shaper).metrics;
+      for (std::size_t i = begin; i < begin + count; ++i)
+        out[i] = SimulateMetrics(points[i], PsdOptions{}, road, shaper).metrics;
     } else {
-      std::vector<StreamingMetrics> metrics;
-      for (std::size_t l = 0; l < count; ++l)
-        metrics.push_back(MakeStreamingMetrics(points[begin + l], road, shaper));
       const std::vector<ImpulseSequence> shapers(count, shaper);
-      SimulateBatch<Lanes>(std::span(points).subspan(begin, count), road, shapers,
-                           [&](int lane, const TraceRow<double>& row) { metrics[lane].Add(row); });
-      for (std::size_t l = 0; l < count; ++l) out[begin + l] = metrics[l].Finish();
+      const std::vector<MetricRun> runs =
+          SimulateMetricsBatched(std::span(points).subspan(begin, count), PsdOptions{}, road, shapers);
+      for (std::size_t l = 0; l < count; ++l) out[begin + l] = runs[l].metrics;
     }
   });
 }

@@ -54,6 +54,7 @@ StreamingMetrics::StreamingMetrics(const MetricContext& ctx, long sample_count)
     throw std::invalid_argument("sample_count = " + std::to_string(sample_count) +
                                 ": must be >= 0");
   settling_.reserve(sample_count);
+  psd_member_ = kTraceMembers<double>[ctx.psd.column];
 
   length_ = WelchSegmentLength(sample_count, ctx.psd.max_segment);
   segments_ = WelchSegmentCount(sample_count, length_);
@@ -96,7 +97,7 @@ void StreamingMetrics::Add(const TraceRow<double>& row) {
     settling_.push_back({row.time_s, error});  // within the reserved capacity
   }
 
-  if (segments_ > 0) AddToSegments(added_, Columns(row)[ctx_.psd.column]);
+  if (segments_ > 0) AddToSegments(added_, row.*psd_member_);
   ++added_;
 }
 
@@ -116,7 +117,7 @@ void StreamingMetrics::AddToSegments(long row_index, double x) {
       re[b] += wx * t.cos[index];
       im[b] -= wx * t.sin[index];
       index += n;
-      if (index >= length_) index -= length_;
+      index -= index >= length_ ? length_ : 0;  // a select, not a branch the data steers
     }
     if (n == length_ - 1) {
       for (int b = 0; b < bins_; ++b) {

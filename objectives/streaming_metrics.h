@@ -73,6 +73,7 @@ class StreamingMetrics {
   int length_ = 0, step_ = 0;
   long segments_ = 0, completed_ = 0;
   int first_bin_ = 0, bins_ = 0;
+  double TraceRow<double>::* psd_member_ = nullptr;  // the PSD's column
   std::shared_ptr<const SegmentTables> tables_;  // shared by all metrics of this length
   std::array<std::vector<double>, kSlots> re_, im_;  // per open segment, per band bin
   std::vector<double> power_;                        // sum over completed segments

@@ -74,18 +74,6 @@ double WkDigitalMagnitude(double frequency_hz, double rate_hz) {
 
 WkFilter::WkFilter(double rate_hz) : sections_(WkBiquads(rate_hz)) {}
 
-double WkFilter::Step(double x) {
-  for (int i = 0; i < kWkSections; ++i) {
-    const Biquad& q = sections_[i];
-    auto& s = state_[i];
-    const double y = q.b0 * x + s[0];
-    s[0] = q.b1 * x - q.a1 * y + s[1];
-    s[1] = q.b2 * x - q.a2 * y;
-    x = y;
-  }
-  return x;
-}
-
 void WkFilter::Reset() { state_ = {}; }
 
 }  // namespace afcis

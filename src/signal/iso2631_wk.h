@@ -39,7 +39,18 @@ class WkFilter {
  public:
   explicit WkFilter(double rate_hz);
 
-  double Step(double x);
+  // Inline: called once per sample inside the simulation loop.
+  double Step(double x) {
+    for (int i = 0; i < kWkSections; ++i) {
+      const Biquad& q = sections_[i];
+      auto& s = state_[i];
+      const double y = q.b0 * x + s[0];
+      s[0] = q.b1 * x - q.a1 * y + s[1];
+      s[1] = q.b2 * x - q.a2 * y;
+      x = y;
+    }
+    return x;
+  }
   void Reset();
 
  private:

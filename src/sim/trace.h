@@ -37,6 +37,15 @@ std::array<T, kTraceColumns> Columns(const TraceRow<T>& r) {
           r.current_a,     r.reference_m, r.susp_defl_m, r.tyre_defl_m};
 }
 
+// Column c of a row without building the whole row: kTraceMembers[c].
+template <typename T>
+inline constexpr std::array<T TraceRow<T>::*, kTraceColumns> kTraceMembers{
+    &TraceRow<T>::time_s,        &TraceRow<T>::road_m,         &TraceRow<T>::body_disp_m,
+    &TraceRow<T>::body_vel_mps,  &TraceRow<T>::wheel_disp_m,   &TraceRow<T>::wheel_vel_mps,
+    &TraceRow<T>::pressure_pa,   &TraceRow<T>::spool_m,        &TraceRow<T>::body_acc_mps2,
+    &TraceRow<T>::force_n,       &TraceRow<T>::current_a,      &TraceRow<T>::reference_m,
+    &TraceRow<T>::susp_defl_m,   &TraceRow<T>::tyre_defl_m};
+
 template <typename T>
 using Trace = std::vector<TraceRow<T>>;
 
