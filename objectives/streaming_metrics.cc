@@ -20,9 +20,9 @@ namespace {
                           std::to_string(sample_count));
 }
 
-// The window and twiddle tables of one segment length, built once per process:
-// a sweep's simulations all share the same few lengths, and the 3 L cosines and
-// sines cost more than the metrics themselves.
+// The Hann window of one segment length, built once per process: a sweep's
+// simulations all share the same few lengths, and L cosines per simulation
+// would cost a sizeable part of the metrics themselves.
 std::shared_ptr<const SegmentTables> TablesFor(int length) {
   static std::mutex mutex;
   static std::map<int, std::shared_ptr<const SegmentTables>> cache;
@@ -32,12 +32,6 @@ std::shared_ptr<const SegmentTables> TablesFor(int length) {
     auto t = std::make_shared<SegmentTables>();
     t->window = HannWindow(length);
     for (double v : t->window) t->window_power += v * v;
-    t->cos.resize(length);
-    t->sin.resize(length);
-    for (int n = 0; n < length; ++n) {
-      t->cos[n] = std::cos(2.0 * std::numbers::pi * n / length);
-      t->sin[n] = std::sin(2.0 * std::numbers::pi * n / length);
-    }
     entry = std::move(t);
   }
   return entry;
@@ -65,9 +59,18 @@ StreamingMetrics::StreamingMetrics(const MetricContext& ctx, long sample_count)
       BandBins(WelchFrequencies(length_, ctx.rate), ctx.psd.band_low, ctx.psd.band_high);
   first_bin_ = band.first;
   bins_ = band.last - band.first + 1;
-  for (int s = 0; s < kSlots; ++s) {
-    re_[s].assign(bins_, 0.0);
-    im_[s].assign(bins_, 0.0);
+  for (int b = 0; b < bins_; ++b) {
+    const int k = first_bin_ + b;
+    const double omega = 2.0 * std::numbers::pi * k / length_;
+    if (4 * k <= length_) low_bins_ = b + 1;  // cos omega >= 0
+    const double half = 4 * k <= length_ ? std::sin(omega / 2) : std::cos(omega / 2);
+    kappa_.push_back(4.0 * half * half);
+    cos_omega_.push_back(std::cos(omega));
+    sin_omega_.push_back(std::sin(omega));
+  }
+  for (int slot = 0; slot < kSlots; ++slot) {
+    u_[slot].assign(bins_, 0.0);
+    s_[slot].assign(bins_, 0.0);
   }
   power_.assign(bins_, 0.0);
 }
@@ -107,23 +110,24 @@ void StreamingMetrics::AddToSegments(long row_index, double x) {
   const long oldest = row_index < length_ ? 0 : (row_index - length_) / step_ + 1;
   for (long j = oldest; j <= newest; ++j) {
     const long n = row_index - j * step_;
-    const SegmentTables& t = *tables_;
-    const double wx = t.window[n] * x;
-    std::vector<double>& re = re_[j % kSlots];
-    std::vector<double>& im = im_[j % kSlots];
-    // Table index (k n) mod L for k = first_bin_ + b, stepped by n from bin to bin.
-    long index = (static_cast<long>(first_bin_) * n) % length_;
-    for (int b = 0; b < bins_; ++b) {
-      re[b] += wx * t.cos[index];
-      im[b] -= wx * t.sin[index];
-      index += n;
-      index -= index >= length_ ? length_ : 0;  // a select, not a branch the data steers
+    const double y = tables_->window[n] * x;
+    double* u = u_[j % kSlots].data();
+    double* s = s_[j % kSlots].data();
+    for (int b = 0; b < low_bins_; ++b) {
+      u[b] += y - kappa_[b] * s[b];
+      s[b] += u[b];
+    }
+    for (int b = low_bins_; b < bins_; ++b) {
+      u[b] = y - u[b] + kappa_[b] * s[b];
+      s[b] = u[b] - s[b];
     }
     if (n == length_ - 1) {
       for (int b = 0; b < bins_; ++b) {
-        power_[b] += re[b] * re[b] + im[b] * im[b];
-        re[b] = 0.0;
-        im[b] = 0.0;
+        const double re = 0.5 * kappa_[b] * s[b] + (b < low_bins_ ? cos_omega_[b] : -cos_omega_[b]) * u[b];
+        const double im = sin_omega_[b] * (s[b] - u[b]);
+        power_[b] += re * re + im * im;
+        u[b] = 0.0;
+        s[b] = 0.0;
       }
       ++completed_;
     }

@@ -8,9 +8,16 @@
 //   is as large) and never skipped (a row with e <= 0.02 running max cannot exceed
 //   0.02 of the final max), so Finish finds it by scanning from the top.
 // - mode level: the Welch segment layout follows from the announced row count, so
-//   each open segment keeps running DFT sums X_k += w[n] x e^{-2 pi i k n / L} for
-//   the band's bins only (tables of length L, index k n mod L). With step L/2 at
-//   most 3 segments are open at once (2 for even L).
+//   each open segment runs Goertzel's recurrence for the band's bins only, on
+//   y_n = w[n] x_n, in Reinsch's form (stable for omega = 2 pi k / L near 0,
+//   where the plain form loses digits as 1 / sin omega):
+//     cos omega >= 0:  u_n = u_{n-1} - kappa s_{n-1} + y_n,  s_n = s_{n-1} + u_n,  kappa = 4 sin^2(omega/2)
+//     cos omega <  0:  u_n = kappa s_{n-1} - u_{n-1} + y_n,  s_n = u_n - s_{n-1},  kappa = 4 cos^2(omega/2)
+//   and after the segment's last sample |X_k|^2 = Re^2 + Im^2 with
+//     Re = kappa s / 2 +- cos omega u,  Im = sin omega (s - u)
+//   (Y = s_n - e^{-i omega} s_{n-1} is X_k times a unit phase). Three flops per bin
+//   and sample, no table lookups; agrees with the FFT to about L eps.
+//   With step L/2 at most 3 segments are open at once (2 for even L).
 // All allocation happens in the constructor; Add neither allocates nor touches a
 // string, so it can run inside the simulation loop.
 //
@@ -30,9 +37,9 @@
 
 namespace afcis {
 
-// Hann window, its power sum, and cos/sin(2 pi n / L) of one segment length L.
+// Hann window of one segment length L and its power sum.
 struct SegmentTables {
-  std::vector<double> window, cos, sin;
+  std::vector<double> window;
   double window_power = 0;
 };
 
@@ -75,7 +82,9 @@ class StreamingMetrics {
   int first_bin_ = 0, bins_ = 0;
   double TraceRow<double>::* psd_member_ = nullptr;  // the PSD's column
   std::shared_ptr<const SegmentTables> tables_;  // shared by all metrics of this length
-  std::array<std::vector<double>, kSlots> re_, im_;  // per open segment, per band bin
+  int low_bins_ = 0;                                   // bins [0, low_bins_) have cos omega >= 0
+  std::vector<double> kappa_, cos_omega_, sin_omega_;  // per band bin
+  std::array<std::vector<double>, kSlots> u_, s_;      // per open segment, per band bin
   std::vector<double> power_;                        // sum over completed segments
 };
 
