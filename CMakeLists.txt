@@ -10,7 +10,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 
-option(AFCIS_NATIVE "Compile for this machine's CPU (-march=native)" OFF)
+option(AFCIS_NATIVE "Compile for this machine's CPU (-march=native, no FMA contraction)" OFF)
 option(AFCIS_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(AFCIS_BUILD_BENCH "Build the Google Benchmark suite" ON)
 option(AFCIS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
@@ -34,7 +34,9 @@ endif()
 add_library(afcis_warnings INTERFACE)
 target_compile_options(afcis_warnings INTERFACE -Wall -Wextra)
 if(AFCIS_NATIVE)
-  target_compile_options(afcis_warnings INTERFACE -march=native)
+  # No FMA contraction: the batched kernel must round as the scalar one does, lane
+  # by lane (src/sim/batch_simulator.h); the baseline x86-64 target has no FMA.
+  target_compile_options(afcis_warnings INTERFACE -march=native -ffp-contract=off)
 endif()
 if(AFCIS_SANITIZE)
   target_compile_options(afcis_warnings INTERFACE -fsanitize=address,undefined

@@ -129,7 +129,8 @@ def main():
                      f"{ok(v['streaming'] >= 2.5)} / {ok(v['reused'] >= 2.5)} / "
                      f"{ok(v['kernel'] >= 2.5)} |")
     for kind, v in sweep.items():
-        lines.append(f"| 1000-point sweep, {kind}: --jobs 1 / 2 | {v[1]:.2f} / {v[2]:.2f} s, "
+        lines.append(f"| 1000-point sweep, {kind}: --jobs 1 / 2 | {v[1]:.2f} / {v[2]:.2f} s "
+                     f"({1000 / v[1]:.0f} / {1000 / v[2]:.0f} points/s), "
                      f"speed-up {v[1] / v[2]:.2f} | >= 1.8: {ok(v[1] / v[2] >= 1.8)} |")
     lines += [
         f"| CVODE rtol 1e-6 / 1e-8 / 1e-10 | {cvode[6] / 1e3:.1f} / {cvode[8] / 1e3:.1f} / "
