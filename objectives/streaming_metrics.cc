@@ -15,11 +15,6 @@ namespace afcis {
 
 namespace {
 
-[[noreturn]] void ThrowTooManyRows(long sample_count) {
-  throw std::length_error("StreamingMetrics: more rows added than the announced sample_count " +
-                          std::to_string(sample_count));
-}
-
 // The Hann window of one segment length, built once per process: a sweep's
 // simulations all share the same few lengths, and L cosines per simulation
 // would cost a sizeable part of the metrics themselves.
@@ -38,6 +33,11 @@ std::shared_ptr<const SegmentTables> TablesFor(int length) {
 }
 
 }  // namespace
+
+void StreamingMetrics::ThrowTooManyRows(long sample_count) {
+  throw std::length_error("StreamingMetrics: more rows added than the announced sample_count " +
+                          std::to_string(sample_count));
+}
 
 StreamingMetrics::StreamingMetrics(const MetricContext& ctx, long sample_count)
     : ctx_(ctx), sample_count_(sample_count), wk_(ctx.rate) {
@@ -73,65 +73,6 @@ StreamingMetrics::StreamingMetrics(const MetricContext& ctx, long sample_count)
     s_[slot].assign(bins_, 0.0);
   }
   power_.assign(bins_, 0.0);
-}
-
-void StreamingMetrics::Add(const TraceRow<double>& row) {
-  if (added_ >= sample_count_) ThrowTooManyRows(sample_count_);
-  const double aw = wk_.Step(row.body_acc_mps2);
-  const double defl = std::abs(row.susp_defl_m);
-  sum_acc2_ += row.body_acc_mps2 * row.body_acc_mps2;
-  peak_acc_ = std::max(peak_acc_, std::abs(row.body_acc_mps2));
-  sum_aw2_ += aw * aw;
-  sum_aw4_ += aw * aw * aw * aw;
-  max_defl_ = std::max(max_defl_, defl);
-  sum_excess_ += std::max(0.0, defl - ctx_.deflection_limit);
-  if (defl > ctx_.deflection_limit) ++violations_;
-  sum_tyre2_ += row.tyre_defl_m * row.tyre_defl_m;
-  max_tyre_ = std::max(max_tyre_, std::abs(row.tyre_defl_m));
-  if (ctx_.unilateral && ctx_.tyre_stiffness * -row.tyre_defl_m <= -ctx_.static_load)
-    ++contact_lost_;
-  sum_i2_ += row.current_a * row.current_a;
-  peak_force_ = std::max(peak_force_, std::abs(row.force_n));
-
-  const double error = std::abs(row.body_disp_m - ctx_.final_reference);
-  max_error_ = std::max(max_error_, error);
-  if (error > kSettlingFraction * max_error_) {
-    while (!settling_.empty() && settling_.back().error <= error) settling_.pop_back();
-    settling_.push_back({row.time_s, error});  // within the reserved capacity
-  }
-
-  if (segments_ > 0) AddToSegments(added_, row.*psd_member_);
-  ++added_;
-}
-
-void StreamingMetrics::AddToSegments(long row_index, double x) {
-  // Segments j with j step <= row_index < j step + L.
-  const long newest = std::min(segments_ - 1, row_index / step_);
-  const long oldest = row_index < length_ ? 0 : (row_index - length_) / step_ + 1;
-  for (long j = oldest; j <= newest; ++j) {
-    const long n = row_index - j * step_;
-    const double y = tables_->window[n] * x;
-    double* u = u_[j % kSlots].data();
-    double* s = s_[j % kSlots].data();
-    for (int b = 0; b < low_bins_; ++b) {
-      u[b] += y - kappa_[b] * s[b];
-      s[b] += u[b];
-    }
-    for (int b = low_bins_; b < bins_; ++b) {
-      u[b] = y - u[b] + kappa_[b] * s[b];
-      s[b] = u[b] - s[b];
-    }
-    if (n == length_ - 1) {
-      for (int b = 0; b < bins_; ++b) {
-        const double re = 0.5 * kappa_[b] * s[b] + (b < low_bins_ ? cos_omega_[b] : -cos_omega_[b]) * u[b];
-        const double im = sin_omega_[b] * (s[b] - u[b]);
-        power_[b] += re * re + im * im;
-        u[b] = 0.0;
-        s[b] = 0.0;
-      }
-      ++completed_;
-    }
-  }
 }
 
 Metrics StreamingMetrics::Finish() const {

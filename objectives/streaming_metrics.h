@@ -27,11 +27,14 @@
 // kPsdFloorDb when none completed.
 #pragma once
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <memory>
 #include <vector>
 
 #include "objectives/metrics.h"
+#include "objectives/trace_metrics.h"
 #include "signal/iso2631_wk.h"
 #include "sim/trace.h"
 
@@ -50,7 +53,8 @@ class StreamingMetrics {
   // is not a trace column.
   StreamingMetrics(const MetricContext& ctx, long sample_count);
 
-  // Throws std::length_error beyond sample_count rows.
+  // Throws std::length_error beyond sample_count rows. Inline (below): it runs
+  // once per row inside the simulation loop.
   void Add(const TraceRow<double>& row);
   Metrics Finish() const;
 
@@ -64,6 +68,7 @@ class StreamingMetrics {
   static constexpr int kSlots = 3;
 
   void AddToSegments(long row_index, double x);
+  [[noreturn]] static void ThrowTooManyRows(long sample_count);
 
   MetricContext ctx_;
   long sample_count_;
@@ -78,7 +83,7 @@ class StreamingMetrics {
 
   // Welch layout and the band's bins [first_bin_, first_bin_ + bins_).
   int length_ = 0, step_ = 0;
-  long segments_ = 0, completed_ = 0;
+  long segments_ = 0, completed_ = 0, newest_ = 0;  // newest_: the last segment begun
   int first_bin_ = 0, bins_ = 0;
   double TraceRow<double>::* psd_member_ = nullptr;  // the PSD's column
   std::shared_ptr<const SegmentTables> tables_;  // shared by all metrics of this length
@@ -87,5 +92,65 @@ class StreamingMetrics {
   std::array<std::vector<double>, kSlots> u_, s_;      // per open segment, per band bin
   std::vector<double> power_;                        // sum over completed segments
 };
+
+inline void StreamingMetrics::Add(const TraceRow<double>& row) {
+  if (added_ >= sample_count_) ThrowTooManyRows(sample_count_);
+  const double aw = wk_.Step(row.body_acc_mps2);
+  const double defl = std::abs(row.susp_defl_m);
+  sum_acc2_ += row.body_acc_mps2 * row.body_acc_mps2;
+  peak_acc_ = std::max(peak_acc_, std::abs(row.body_acc_mps2));
+  sum_aw2_ += aw * aw;
+  sum_aw4_ += aw * aw * aw * aw;
+  max_defl_ = std::max(max_defl_, defl);
+  sum_excess_ += std::max(0.0, defl - ctx_.deflection_limit);
+  if (defl > ctx_.deflection_limit) ++violations_;
+  sum_tyre2_ += row.tyre_defl_m * row.tyre_defl_m;
+  max_tyre_ = std::max(max_tyre_, std::abs(row.tyre_defl_m));
+  if (ctx_.unilateral && ctx_.tyre_stiffness * -row.tyre_defl_m <= -ctx_.static_load)
+    ++contact_lost_;
+  sum_i2_ += row.current_a * row.current_a;
+  peak_force_ = std::max(peak_force_, std::abs(row.force_n));
+
+  const double error = std::abs(row.body_disp_m - ctx_.final_reference);
+  max_error_ = std::max(max_error_, error);
+  if (error > kSettlingFraction * max_error_) {
+    while (!settling_.empty() && settling_.back().error <= error) settling_.pop_back();
+    settling_.push_back({row.time_s, error});  // within the reserved capacity
+  }
+
+  if (segments_ > 0) AddToSegments(added_, row.*psd_member_);
+  ++added_;
+}
+
+inline void StreamingMetrics::AddToSegments(long row_index, double x) {
+  // Open segments j: j step <= row_index < j step + L. They complete in order, so
+  // the oldest open one is the count completed; the newest follows the rows.
+  if (newest_ + 1 < segments_ && row_index == (newest_ + 1) * step_) ++newest_;
+  const long oldest = completed_;
+  for (long j = oldest; j <= newest_; ++j) {
+    const long n = row_index - j * step_;
+    const double y = tables_->window[n] * x;
+    double* u = u_[j % kSlots].data();
+    double* s = s_[j % kSlots].data();
+    for (int b = 0; b < low_bins_; ++b) {
+      u[b] += y - kappa_[b] * s[b];
+      s[b] += u[b];
+    }
+    for (int b = low_bins_; b < bins_; ++b) {
+      u[b] = y - u[b] + kappa_[b] * s[b];
+      s[b] = u[b] - s[b];
+    }
+    if (n == length_ - 1) {
+      for (int b = 0; b < bins_; ++b) {
+        const double re = 0.5 * kappa_[b] * s[b] + (b < low_bins_ ? cos_omega_[b] : -cos_omega_[b]) * u[b];
+        const double im = sin_omega_[b] * (s[b] - u[b]);
+        power_[b] += re * re + im * im;
+        u[b] = 0.0;
+        s[b] = 0.0;
+      }
+      ++completed_;
+    }
+  }
+}
 
 }  // namespace afcis
