@@ -15,14 +15,15 @@ here=$(cd "$(dirname "$0")" && pwd)
 build=$(cd "${1:-$here/../build}" && pwd)
 out=${2:-$build/bench-results}
 python=${PYTHON:-/usr/bin/python3}
-repetitions=${AFCIS_BENCH_REPETITIONS:-5}
+repetitions=${AFCIS_BENCH_REPETITIONS:-9}
 filter=${AFCIS_BENCH_FILTER:-.}
 mkdir -p "$out"
 
 echo "== afcis_bench ($build), $repetitions repetitions; load: $(cut -d' ' -f1-3 /proc/loadavg)"
 "$build/bench/afcis_bench" --afcis_peer_out="$out" \
   --benchmark_filter="$filter" \
-  --benchmark_repetitions="$repetitions" --benchmark_report_aggregates_only=true \
+  --benchmark_repetitions="$repetitions" --benchmark_enable_random_interleaving=true \
+  --benchmark_report_aggregates_only=true \
   --benchmark_out="$out/bench.json" --benchmark_out_format=json
 
 # The user-facing sweep: afcis run on studies/sweep_mass_mismatch.toml (572 points:
