@@ -111,6 +111,25 @@ TEST(Sweep, PointsAreTheSameWhateverTheJobCount) {
   EXPECT_TRUE(fs::exists(dir / "j1/sweep.png"));
 }
 
+// --seed replaces sweep.seed: the same points as the study with that seed, others
+// with another seed.
+TEST(Sweep, SeedOptionReplacesTheStudysDesignSeed) {
+  const fs::path dir = FreshDir("seed");
+  const fs::path study = dir / "random.toml";
+  std::ofstream(study) << "[study]\nname = \"random_sweep\"\nkind = \"sweep\"\n[simulation]\nduration = 0.5\n"
+                          "[sweep]\nmethod = \"random\"\nsamples = 4\nseed = 1\nmetrics = [\"rms_body_acc\"]\n"
+                          "[[sweep.variables]]\npath = \"controller.kp\"\nlower = 5000.0\nupper = 40000.0\n";
+  auto points = [&](const std::string& name, const std::string& extra) {
+    EXPECT_EQ(Afcis("run " + study.string() + extra + " --results " + (dir / "r").string() + " --out " +
+                    (dir / name).string()),
+              0);
+    return Slurp(dir / name / "points.csv");
+  };
+  const std::string by_option = points("option", " --seed 9");
+  EXPECT_EQ(by_option, points("study", " --set sweep.seed=9"));
+  EXPECT_NE(by_option, points("default", ""));
+}
+
 TEST(Sweep, KilledRunResumesWithEveryPointExactlyOnce) {
   const fs::path dir = FreshDir("kill");
   const fs::path study = WriteSweep(dir, 12, 16);  // 384 points
