@@ -3,6 +3,15 @@
 //   Gd(n) = Gd(n0) (n / n0)^-2,  n0 = 0.1 cycle/m,
 // n_i the centres of `count` equal bands over [band_low, band_high], phases
 // uniform on [0, 2 pi) from a seeded 64-bit Mersenne Twister (53-bit mantissa).
+//
+// Evaluated without a cosine per term: the temporal frequencies omega_i =
+// 2 pi n_i v = omega_0 + i d_omega are equally spaced, so with q = e^{i d_omega t}
+//   zr(t)  =  Re( e^{i omega_0 t} sum_i c_i q^i ),  c_i = a_i e^{i phi_i},
+//   zr'(t) = -Im( e^{i omega_0 t} sum_i omega_i c_i q^i ),
+// polynomials in q evaluated by Horner's rule in four interleaved chains (in
+// q^4): two sincos and about 8 flops per term instead of a cos (or sin) per term.
+// |q| = 1, so the rounding error stays near count * eps * sum_i a_i (tested
+// against the direct sum).
 #pragma once
 
 #include <cstdint>
@@ -28,10 +37,20 @@ class Iso8608Road {
   double Height(double t) const;
   double Slope(double t) const;
 
+  // The terms, for tests: amplitude a_i (m), omega_i (rad/s), phi_i (rad).
+  const std::vector<double>& amplitudes() const { return amplitude_; }
+  const std::vector<double>& omegas() const { return omega_; }
+  const std::vector<double>& phases() const { return phase_; }
+
  private:
-  std::vector<double> amplitude_;  // m
-  std::vector<double> omega_;      // rad/s: 2 pi n_i v
-  std::vector<double> phase_;      // rad
+  // Re and Im of e^{i omega_0 t} sum_i coef_i q^i.
+  void Sum(const std::vector<double>& coef_re, const std::vector<double>& coef_im, double t, double& re,
+           double& im) const;
+
+  std::vector<double> amplitude_, omega_, phase_;
+  double omega0_ = 0, domega_ = 0;   // rad/s
+  std::vector<double> c_re_, c_im_;  // a_i e^{i phi_i}, m
+  std::vector<double> d_re_, d_im_;  // omega_i a_i e^{i phi_i}, m/s
 };
 
 }  // namespace afcis
