@@ -56,7 +56,7 @@ void SetSimulationCounters(benchmark::State& state, const SimulationConfig& conf
 }
 
 // StreamingMetrics for one configuration. SimulateMetrics builds one per run
-// (its Hann window and DFT tables are shared per segment length, built once);
+// (its Hann window is shared per segment length, built once);
 // the Reused cases copy a prototype instead, to show what construction costs.
 StreamingMetrics MakeStreamingMetrics(const SimulationConfig& config, const Road& road,
                                       const ImpulseSequence& shaper) {

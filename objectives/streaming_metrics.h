@@ -16,7 +16,8 @@
 //   and after the segment's last sample |X_k|^2 = Re^2 + Im^2 with
 //     Re = kappa s / 2 +- cos omega u,  Im = sin omega (s - u)
 //   (Y = s_n - e^{-i omega} s_{n-1} is X_k times a unit phase). Three flops per bin
-//   and sample, no table lookups; agrees with the FFT to about L eps.
+//   and sample, no table lookups; agrees with the FFT form (trace_metrics) within
+//   the 1e-9 relative that tests/metrics_test.cc asks.
 //   With step L/2 at most 3 segments are open at once (2 for even L).
 // All allocation happens in the constructor; Add neither allocates nor touches a
 // string, so it can run inside the simulation loop.
