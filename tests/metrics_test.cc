@@ -307,6 +307,21 @@ TEST(StreamingMetrics, EqualsTraceFormOnShortTraceAndNarrowBand) {
   ExpectSameMetrics(Stream(trace, ctx, 300), ComputeMetrics(trace, ctx));
 }
 
+// Bins above rate / 4 (cos omega < 0) take the other form of the recurrence: a
+// band up to Nyquist on white noise, where the peak can sit anywhere.
+TEST(StreamingMetrics, EqualsTraceFormUpToNyquist) {
+  const Trace<double> trace = SyntheticTrace(Shape::kRandom, 2001, 1000.0, 9);
+  MetricContext ctx;
+  ctx.psd.max_segment = 512;
+  ctx.psd.column = 8;  // body acceleration: white noise on top
+  for (double low : {0.5, 200.0, 260.0}) {
+    ctx.psd.band_low = low;
+    ctx.psd.band_high = 500.0;
+    SCOPED_TRACE(low);
+    ExpectSameMetrics(Stream(trace, ctx, 2001), ComputeMetrics(trace, ctx));
+  }
+}
+
 TEST(StreamingMetrics, EarlyFinishUsesRowsAddedAndCompletedSegments) {
   const Trace<double> full = SyntheticTrace(Shape::kRandom, 5001, 1000.0, 9);
   MetricContext ctx;
