@@ -130,6 +130,42 @@ TEST(Sweep, SeedOptionReplacesTheStudysDesignSeed) {
   EXPECT_NE(by_option, points("default", ""));
 }
 
+// A sweep over controller and shaper keys shares one passive baseline per chunk;
+// adding a road variable that changes nothing (one value, the study's own) makes
+// every point simulate its own. The objectives and metrics must not move.
+TEST(Sweep, SharedPassiveBaselineGivesThePointsOwnBaselines) {
+  const fs::path dir = FreshDir("passive");
+  auto write = [&](const std::string& name, const std::string& extra) {
+    const fs::path file = dir / (name + ".toml");
+    std::ofstream(file) << "[study]\nname = \"" << name << "\"\nkind = \"sweep\"\n[simulation]\nduration = 1.5\n"
+                           "[road]\ntype = \"bump\"\nheight = 0.05\n"
+                           "[objective]\nweights = { rms_body_acc = 1.0, settling_time = 0.5 }\n"
+                           "[[constraints]]\nmetric = \"max_susp_defl\"\nmax = 0.06\n"
+                           "[sweep]\nmethod = \"grid\"\nchunk = 3\nmetrics = [\"rms_body_acc\", \"settling_time\"]\n"
+                           "[[sweep.variables]]\npath = \"controller.kp\"\nlower = 8000.0\nupper = 30000.0\ncount = 3\n"
+                           "[[sweep.variables]]\npath = \"shaper.type\"\nvalues = [\"none\", \"zvd\"]\n"
+                        << extra;
+    EXPECT_EQ(Afcis("run " + file.string() + " --results " + (dir / "r").string() + " --out " + (dir / name).string()), 0);
+    std::ifstream in(dir / name / "points.csv");
+    std::vector<std::string> rows;
+    for (std::string line; std::getline(in, line);) rows.push_back(line);
+    return rows;
+  };
+  const std::vector<std::string> shared = write("shared", "");
+  const std::vector<std::string> own =
+      write("own", "[[sweep.variables]]\npath = \"road.height\"\nvalues = [0.05]\n");
+  ASSERT_EQ(shared.size(), 7u);
+  ASSERT_EQ(own.size(), shared.size());
+  // own has the extra road.height column after shaper.type: drop it, compare the rest.
+  for (std::size_t i = 1; i < own.size(); ++i) {
+    std::string row = own[i];
+    const std::size_t second = row.find(',', row.find(',', row.find(',') + 1) + 1);
+    const std::size_t third = row.find(',', second + 1);
+    row.erase(second, third - second);
+    EXPECT_EQ(row, shared[i]) << i;
+  }
+}
+
 TEST(Sweep, KilledRunResumesWithEveryPointExactlyOnce) {
   const fs::path dir = FreshDir("kill");
   const fs::path study = WriteSweep(dir, 12, 16);  // 384 points

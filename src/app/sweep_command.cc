@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -123,6 +124,17 @@ EvaluationRow RowOf(const SweepSpec& spec, const std::vector<double>& u, long in
   return {index, 0, PointParametersJson(spec.variables, u), objective, feasible, outcome.diverged, m.dump()};
 }
 
+// Whether the sweep leaves every point's passive baseline as the study's: the
+// passive car runs without controller and shaper (composite_objective.cc), so
+// gains, M', force gain, controller type and shaper keys do not reach it.
+bool PassiveBaselineShared(const SweepSpec& spec) {
+  return std::all_of(spec.variables.begin(), spec.variables.end(), [](const SweepVariable& v) {
+    return v.path.rfind("shaper.", 0) == 0 || v.path == "controller.kp" || v.path == "controller.kd" ||
+           v.path == "controller.mass_estimate" || v.path == "controller.force_gain" ||
+           v.path == "controller.type";
+  });
+}
+
 bool RoadVaries(const SweepSpec& spec) {
   return std::any_of(spec.variables.begin(), spec.variables.end(),
                      [](const SweepVariable& v) { return v.path.rfind("road.", 0) == 0; });
@@ -137,9 +149,13 @@ std::vector<EvaluationRow> EvaluateSweepChunk(const Study& study, const SweepSpe
   for (long i : chunk) configs.push_back(PointConfig(study.config, spec.variables, points.at(i)));
   std::vector<EvaluationRow> rows;
   if (spec.objective) {
+    // One passive simulation for the chunk where the points share it, else one per point.
+    std::optional<CompositeObjective> shared;
+    if (PassiveBaselineShared(spec)) shared.emplace(*spec.objective, std::vector<Scenario>{{"point", study.config}}, study.psd);
     for (std::size_t k = 0; k < chunk.size(); ++k) {
-      const CompositeObjective obj(*spec.objective, {{"point", configs[k]}}, study.psd);
-      const Evaluation e = obj.Evaluate({configs[k]});
+      std::optional<CompositeObjective> own;
+      if (!shared) own.emplace(*spec.objective, std::vector<Scenario>{{"point", configs[k]}}, study.psd);
+      const Evaluation e = (shared ? *shared : *own).Evaluate({configs[k]});
       rows.push_back(RowOf(spec, points[chunk[k]], chunk[k], e.scenarios[0].metrics, e.scenarios[0].outcome,
                            e.objective, e.feasible));
     }

@@ -18,6 +18,8 @@ namespace afcis {
 // Simulates the points of one chunk: their catalogue rows (idx = point index).
 // Without an objective and with the road fixed, neighbouring points run in the
 // batched kernel (SimulateMetricsBatched): the same numbers, several at once.
+// With an objective, points that only vary controller gains, M', force gain,
+// controller type or shaper keys share one passive baseline per chunk.
 std::vector<EvaluationRow> EvaluateSweepChunk(const Study& study, const SweepSpec& spec,
                                               const std::vector<std::vector<double>>& points,
                                               const std::vector<long>& chunk);
