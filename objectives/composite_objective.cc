@@ -55,13 +55,23 @@ double CompositeObjective::ScenarioObjective(std::size_t s, const Metrics& m) co
 Evaluation CompositeObjective::Evaluate(const std::vector<SimulationConfig>& candidates) const {
   if (candidates.size() != scenarios_.size())
     throw std::invalid_argument("objective: one candidate configuration per scenario expected");
-  Evaluation e;
-  e.constraints.assign(spec_.constraints.size(), -std::numeric_limits<double>::infinity());
-  double sum = 0, worst = -std::numeric_limits<double>::infinity();
+  std::vector<ScenarioOutcome> runs;
   for (std::size_t s = 0; s < candidates.size(); ++s) {
     const MetricRun run =
         SimulateMetrics(candidates[s], psd_, roads_[s], DesignShaper(candidates[s].shaper));
-    e.scenarios.push_back({run.metrics, run.outcome});
+    runs.push_back({run.metrics, run.outcome});
+  }
+  return Score(std::move(runs));
+}
+
+Evaluation CompositeObjective::Score(std::vector<ScenarioOutcome> runs) const {
+  if (runs.size() != scenarios_.size())
+    throw std::invalid_argument("objective: one candidate run per scenario expected");
+  Evaluation e;
+  e.constraints.assign(spec_.constraints.size(), -std::numeric_limits<double>::infinity());
+  double sum = 0, worst = -std::numeric_limits<double>::infinity();
+  for (std::size_t s = 0; s < runs.size(); ++s) {
+    const ScenarioOutcome& run = runs[s];
     double j;
     if (run.outcome.diverged) {
       ++e.diverged_scenarios;
@@ -78,9 +88,10 @@ Evaluation CompositeObjective::Evaluate(const std::vector<SimulationConfig>& can
       e.constraints[c] = std::max(e.constraints[c], g);
     }
   }
-  e.objective = spec_.aggregate == Aggregate::kMean ? sum / candidates.size() : worst;
+  e.objective = spec_.aggregate == Aggregate::kMean ? sum / runs.size() : worst;
   e.feasible = e.diverged_scenarios == 0;
   for (double g : e.constraints) e.feasible = e.feasible && g <= 0.0;
+  e.scenarios = std::move(runs);
   return e;
 }
 

@@ -63,6 +63,9 @@ class CompositeObjective {
 
   // candidates[s]: scenario s's configuration with the candidate parameters.
   Evaluation Evaluate(const std::vector<SimulationConfig>& candidates) const;
+  // The same from runs made elsewhere (runs[s]: scenario s's candidate on
+  // scenarios()[s]'s road), e.g. by the batched kernel.
+  Evaluation Score(std::vector<ScenarioOutcome> runs) const;
 
   const ObjectiveSpec& spec() const { return spec_; }
   const std::vector<Scenario>& scenarios() const { return scenarios_; }

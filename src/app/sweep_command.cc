@@ -148,20 +148,21 @@ std::vector<EvaluationRow> EvaluateSweepChunk(const Study& study, const SweepSpe
   std::vector<SimulationConfig> configs;
   for (long i : chunk) configs.push_back(PointConfig(study.config, spec.variables, points.at(i)));
   std::vector<EvaluationRow> rows;
-  if (spec.objective) {
-    // One passive simulation for the chunk where the points share it, else one per point.
-    std::optional<CompositeObjective> shared;
-    if (PassiveBaselineShared(spec)) shared.emplace(*spec.objective, std::vector<Scenario>{{"point", study.config}}, study.psd);
+  // Points that leave the passive baseline alone share one objective (one passive
+  // simulation per chunk); a point that changes it gets its own.
+  std::optional<CompositeObjective> shared;
+  if (spec.objective && PassiveBaselineShared(spec))
+    shared.emplace(*spec.objective, std::vector<Scenario>{{"point", study.config}}, study.psd);
+  if (spec.objective && !shared) {
     for (std::size_t k = 0; k < chunk.size(); ++k) {
-      std::optional<CompositeObjective> own;
-      if (!shared) own.emplace(*spec.objective, std::vector<Scenario>{{"point", configs[k]}}, study.psd);
-      const Evaluation e = (shared ? *shared : *own).Evaluate({configs[k]});
+      const CompositeObjective own(*spec.objective, {{"point", configs[k]}}, study.psd);
+      const Evaluation e = own.Evaluate({configs[k]});
       rows.push_back(RowOf(spec, points[chunk[k]], chunk[k], e.scenarios[0].metrics, e.scenarios[0].outcome,
                            e.objective, e.feasible));
     }
     return rows;
   }
-  // Metrics only: neighbours on one road advance together in the batched kernel.
+  // On one road, neighbours advance together in the batched kernel.
   std::vector<MetricRun> runs;
   if (RoadVaries(spec)) {
     for (const SimulationConfig& c : configs) runs.push_back(SimulateMetrics(c, study.psd));
@@ -170,9 +171,16 @@ std::vector<EvaluationRow> EvaluateSweepChunk(const Study& study, const SweepSpe
     for (const SimulationConfig& c : configs) shapers.push_back(DesignShaper(c.shaper));
     runs = SimulateMetricsBatched(configs, study.psd, MakeRoad(study.config.road), shapers);
   }
-  for (std::size_t k = 0; k < chunk.size(); ++k)
-    rows.push_back(RowOf(spec, points[chunk[k]], chunk[k], runs[k].metrics, runs[k].outcome, std::nan(""),
-                         !runs[k].outcome.diverged));
+  for (std::size_t k = 0; k < chunk.size(); ++k) {
+    if (shared) {
+      const Evaluation e = shared->Score({{runs[k].metrics, runs[k].outcome}});
+      rows.push_back(RowOf(spec, points[chunk[k]], chunk[k], runs[k].metrics, runs[k].outcome, e.objective,
+                           e.feasible));
+    } else {
+      rows.push_back(RowOf(spec, points[chunk[k]], chunk[k], runs[k].metrics, runs[k].outcome, std::nan(""),
+                           !runs[k].outcome.diverged));
+    }
+  }
   return rows;
 }
 

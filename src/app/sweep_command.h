@@ -16,10 +16,10 @@
 namespace afcis {
 
 // Simulates the points of one chunk: their catalogue rows (idx = point index).
-// Without an objective and with the road fixed, neighbouring points run in the
-// batched kernel (SimulateMetricsBatched): the same numbers, several at once.
 // With an objective, points that only vary controller gains, M', force gain,
-// controller type or shaper keys share one passive baseline per chunk.
+// controller type or shaper keys share one passive baseline per chunk. On a
+// fixed road (no objective, or a shared baseline) neighbouring points run in the
+// batched kernel (SimulateMetricsBatched): the same numbers, several at once.
 std::vector<EvaluationRow> EvaluateSweepChunk(const Study& study, const SweepSpec& spec,
                                               const std::vector<std::vector<double>>& points,
                                               const std::vector<long>& chunk);
