@@ -7,16 +7,11 @@
 
 #include <cmath>
 
+#include "objectives/trace_metrics.h"
 #include "sim/simulator.h"
 
 namespace afcis {
 namespace {
-
-double RmsBodyAcc(const Trace<double>& trace) {
-  double s = 0;
-  for (const auto& row : trace) s += row.body_acc_mps2 * row.body_acc_mps2;
-  return std::sqrt(s / trace.size());
-}
 
 TEST(JetDerivative, OfRmsBodyAccelerationMatchesCentralDifference) {
   using Jet = ceres::Jet<double, 1>;
@@ -40,7 +35,7 @@ TEST(JetDerivative, OfRmsBodyAccelerationMatchesCentralDifference) {
   auto rms_at = [&](double scale) {
     SimulationConfig c = config;
     c.actuator.alpha *= scale;
-    return RmsBodyAcc(SimulateTrace(c).trace);
+    return ComputeMetrics(SimulateTrace(c).trace, MetricContext{}).rms_body_acc;
   };
   const double h = 1e-5;
   const double fd = (rms_at(std::exp(h)) - rms_at(std::exp(-h))) / (2 * h);
