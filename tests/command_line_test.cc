@@ -118,5 +118,36 @@ TEST_F(CommandLine, ValidatePrintsTheRunsSize) {
       << r.output;
 }
 
+TEST_F(CommandLine, AFrequencyStudyIsEstimatedByItsSineRecords) {
+  // The sine roads stream into accumulators (no trace held); each record is
+  // 1 s settle + whole periods of at least 2 s: at 1 Hz 2 periods = 2000
+  // samples, at 2 Hz 4 periods = 2000, so 2 x 3000 samples x 2 substeps; the
+  // ISO 8608 check (1 s settle + the 1 s duration) 2000 x 2 more: 16000 steps
+  // per variant, for "a" and the passive car the run adds.
+  const fs::path study = Write("f.toml", "[study]\nname = \"f\"\nkind = \"frequency\"\n" + kShort +
+                                             "[frequency]\nmethod = \"sine\"\nlow = 1.0\nhigh = 2.0\ncount = 2\n"
+                                             "settle = 1.0\n[[variants]]\nname = \"a\"\n");
+  const auto r = Afcis("validate " + study.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("# estimate: at most 6 simulations of different lengths, 32000 integrator steps, about 4 KiB"),
+            std::string::npos)
+      << r.output;
+}
+
+TEST_F(CommandLine, EveryShippedStudyPassesValidateWithinFourGiB) {
+  // The studies the README tells users to run must not be refused by the
+  // run's own size estimate (a frequency study once was: 12.5 GiB of traces
+  // it never holds).
+  int checked = 0;
+  for (const char* folder : {"studies", "studies/paper_2008"})
+    for (const auto& entry : fs::directory_iterator(fs::path(AFCIS_SOURCE_DIR) / folder)) {
+      if (entry.path().extension() != ".toml") continue;
+      const auto r = Afcis("validate " + entry.path().string() + " --max-memory 4GiB");
+      EXPECT_EQ(r.status, 0) << entry.path() << ": " << r.output;
+      ++checked;
+    }
+  EXPECT_GE(checked, 13);
+}
+
 }  // namespace
 }  // namespace afcis

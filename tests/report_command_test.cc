@@ -1,11 +1,14 @@
-// `afcis report RUN_DIR` runs only the plot scripts the run itself wrote, and
-// only unchanged; it refuses a folder that is not a run folder (exit 2) and
-// never runs a script planted beside the run's own.
+// `afcis report RUN_DIR` rebuilds report.md from the run's summary.json, byte
+// for byte what the run wrote, for every kind, reading nothing outside RUN_DIR;
+// it runs only the plot scripts the run itself wrote, and only unchanged; it
+// refuses a folder that is not a run folder (exit 2) and never runs a script
+// planted beside the run's own.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "cli_support.h"
 
@@ -36,6 +39,72 @@ TEST(ReportCommand, RedrawsOnlyTheRunsOwnUnchangedScripts) {
   EXPECT_EQ(r.status, 1) << r.output;
   EXPECT_NE(r.output.find("changed since the run wrote it"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(dir / "PWNED"));
+  fs::remove_all(dir);
+}
+
+// A study of each kind, small: name, kind and the kind's sections. The road is
+// a CSV file outside the run folder, removed before the rebuild.
+struct KindStudy {
+  const char* kind;
+  std::string sections;
+};
+
+TEST(ReportCommand, RebuildsReportMdOfEveryKindFromTheRunsOwnSummary) {
+  const fs::path dir = FreshDir("report_rebuild");
+  const std::string tune_variables =
+      "[[tune.variables]]\npath = \"controller.kp\"\nlower = 5000.0\nupper = 50000.0\nscale = \"log\"\n"
+      "[[tune.variables]]\npath = \"shaper.frequency\"\nlower = 0.8\nupper = 2.5\n";
+  const std::vector<KindStudy> kinds{
+      {"simulate", ""},
+      {"compare", "[[variants]]\nname = \"AFC\"\n\"shaper.type\" = \"none\"\n[[variants]]\nname = \"ZV\"\n"
+                  "\"shaper.type\" = \"zv\"\n[[constraints]]\nmetric = \"max_susp_defl\"\nmax = 0.02\n"},
+      {"tune", "[objective]\nweights = { rms_body_acc = 1.0 }\n[[objective.scenarios]]\nname = \"csv\"\n"
+               "[[objective.scenarios]]\nname = \"step\"\n\"road.type\" = \"step\"\n\"road.height\" = 0.02\n"
+               "[[constraints]]\nmetric = \"max_susp_defl\"\nmax = 0.05\n"
+               "[tune]\nalgorithm = \"LN_COBYLA\"\nmax_evals = 8\nstarts = 2\n" + tune_variables},
+      {"sweep", "[objective]\nweights = { rms_body_acc = 1.0 }\n[[constraints]]\nmetric = \"max_susp_defl\"\n"
+                "max = 0.012\n[sweep]\nmethod = \"grid\"\n[[sweep.variables]]\npath = \"controller.kp\"\n"
+                "lower = 5000.0\nupper = 50000.0\ncount = 4\nscale = \"log\"\n"
+                "[[sweep.variables]]\npath = \"shaper.type\"\nvalues = [\"zv\", \"zvdd\"]\n"},
+      {"frequency", "[frequency]\nmethod = \"linear\"\nlow = 0.5\nhigh = 20.0\ncount = 30\n[[variants]]\nname = \"ZVD\"\n\"shaper.type\" = \"zvd\"\n"},
+      {"pareto", "[pareto]\nobjectives = [\"rms_body_acc\", \"max_susp_defl\"]\nmethod = \"epsilon\"\npoints = 3\n"
+                 "[tune]\nalgorithm = \"LN_COBYLA\"\nmax_evals = 8\n" + tune_variables},
+  };
+  {
+    std::ofstream road(dir / "road.csv");
+    road << "time_s,road_m\n";
+    for (int i = 0; i <= 200; ++i) road << i * 0.01 << "," << (i >= 50 && i < 75 ? 0.03 : 0.0) << "\n";
+  }
+  std::vector<fs::path> runs;
+  for (const KindStudy& k : kinds) {
+    const fs::path study = dir / (std::string(k.kind) + ".toml");
+    std::ofstream(study) << "[study]\nname = \"rebuild_" << k.kind << "\"\nkind = \"" << k.kind
+                         << "\"\ndescription = \"a `" << k.kind << "` run\"\n[vehicle]\nsprung_mass = 260.0\n"
+                         << "[road]\ntype = \"csv\"\npath = \"road.csv\"\n[simulation]\nduration = 2.0\n" << k.sections;
+    runs.push_back(dir / "runs" / k.kind);
+    const cli_test::CliRun r = Afcis("run " + study.string() + " --quiet --out " + runs.back().string() +
+                                     " --results " + (dir / "r").string());
+    ASSERT_TRUE(r.status == 0 || r.status == 1) << k.kind << ": " << r.output;
+  }
+  runs.push_back(dir / "runs" / "fit");
+  ASSERT_EQ(Afcis("run " + (fs::path(AFCIS_SOURCE_DIR) / "studies/fit_hydraulics.toml").string() +
+                  " --quiet --set fit.max_iterations=3 --out " + runs.back().string() + " --results " +
+                  (dir / "r").string()).status, 0);
+  runs.push_back(dir / "runs" / "paper");
+  ASSERT_EQ(Afcis("run " + (fs::path(AFCIS_SOURCE_DIR) / "studies/paper_2008/compare.toml").string() +
+                  " --quiet --set reproduction.tune_max_evals=6 --set reproduction.tune_starts=1"
+                  " --set reproduction.reach_max_evals=6 --set reproduction.reach_starts=1 --out " +
+                  runs.back().string() + " --results " + (dir / "r").string()).status, 0);
+  fs::remove(dir / "road.csv");  // nothing outside RUN_DIR is read
+  for (const fs::path& run : runs) {
+    const std::string written = cli_test::Slurp(run / "report.md");
+    ASSERT_FALSE(written.empty()) << run;
+    fs::remove(run / "report.md");
+    const cli_test::CliRun r = Afcis("report " + run.string());
+    EXPECT_EQ(r.status, 0) << run << ": " << r.output;
+    EXPECT_NE(r.output.find("report.md rebuilt from the run's own files"), std::string::npos) << r.output;
+    EXPECT_EQ(cli_test::Slurp(run / "report.md"), written) << run;
+  }
   fs::remove_all(dir);
 }
 

@@ -57,51 +57,6 @@ std::vector<double> ColumnOf(const Trace<double>& trace, TraceColumn column) {
   return x;
 }
 
-std::string ReportMarkdown(const Study& study, const std::vector<VariantRun>& v,
-                           std::size_t baseline, double mode_hz,
-                           const std::vector<MetricConstraint>& constraints) {
-  std::ostringstream md;
-  md << "# " << study.meta.name << ": comparison\n\n";
-  if (!study.meta.description.empty()) md << study.meta.description << "\n\n";
-  md << "Variants on the same road (" << RoadTypeName(study.config.road.type)
-     << "), baseline for the PSD reduction: **" << v[baseline].name << "**. PSD of `"
-     << std::string(TraceColumnName(study.psd.column)) << "`, peak in " << Sig(study.psd.band_low) << "-"
-     << Sig(study.psd.band_high) << " Hz (first mode of the passive car at " << Sig(mode_hz, 3)
-     << " Hz).\n\n";
-  MarkdownTable t({"variant", "RMS acc (m/s^2)", "peak acc (m/s^2)", "ISO 2631 Wk RMS (m/s^2)",
-                   "comfort", "max susp defl (m)", "RMS tyre defl (m)", "settling (s)",
-                   "PSD at mode (dB)", "reduction vs " + v[baseline].name + " (dB)"});
-  for (const VariantRun& r : v) {
-    const Metrics& m = r.metrics;
-    const double limit = r.study.config.vehicle.deflection_limit;
-    t.Row({r.name + (r.run.outcome.diverged ? " (diverged)" : ""), Sig(m.rms_body_acc),
-           Sig(m.peak_body_acc), Sig(m.iso2631_wk_rms), std::string(ComfortLabel(m.iso2631_wk_rms)),
-           Sig(m.max_susp_defl) + (m.max_susp_defl > limit ? " > limit" : ""),
-           Sig(m.rms_tyre_defl), Sig(m.settling_time),
-           Sig(m.mode_psd_db), Sig(v[baseline].metrics.mode_psd_db - m.mode_psd_db, 3)});
-  }
-  md << t.Render() << "\n";
-  if (!constraints.empty()) {
-    std::vector<std::string> header{"variant"};
-    for (const MetricConstraint& c : constraints) header.push_back("`" + ConstraintLabel(c) + "`");
-    MarkdownTable verdicts(header);
-    for (const VariantRun& r : v) {
-      std::vector<std::string> row{r.name};
-      for (const MetricConstraint& c : constraints)
-        row.push_back(Sig(r.metrics.*c.metric.member, 6) + ": " + Verdict(r.metrics, c));
-      verdicts.Row(row);
-    }
-    md << "Constraints, per variant (value: verdict):\n\n" << verdicts.Render() << "\n";
-  }
-  std::vector<RunWarning> warnings;
-  for (const VariantRun& r : v)
-    for (RunWarning& w : MetricWarnings("variant `" + r.name + "`", r.metrics, r.study.config))
-      warnings.push_back(std::move(w));
-  md << WarningsMarkdown(warnings);
-  md << "![four signals](signals.png)\n\n![PSD around the first mode](psd.png)\n";
-  return md.str();
-}
-
 // psd.csv and psd.png: the Welch PSD of every variant on one frequency grid
 // (same length and rate). Returns the first mode of the passive car (Hz).
 double WritePsd(const Study& study, const std::vector<VariantRun>& variants, const fs::path& dir) {
@@ -207,6 +162,7 @@ nlohmann::json RunCompare(const Study& study, const RunContext& ctx, Catalog& ca
                     {"comfort", std::string(ComfortLabel(v.metrics.iso2631_wk_rms))},
                     {"mode_psd_reduction_db",
                      variants[baseline].metrics.mode_psd_db - v.metrics.mode_psd_db},
+                    {"deflection_limit_m", v.study.config.vehicle.deflection_limit},
                     {"controller", ControllerJson(v.study.config)},
                     {"traces", v.dir + "/traces.csv"}});
     nlohmann::json verdicts = nlohmann::json::object();
@@ -229,7 +185,6 @@ nlohmann::json RunCompare(const Study& study, const RunContext& ctx, Catalog& ca
                          {"constraints", constraint_list},
                          {"warnings", WarningsJson(warnings)},
                          {"metric_units", MetricUnitsJson()}};
-  WriteFileAtomically(dir / "report.md", ReportMarkdown(study, variants, baseline, mode_hz, constraints));
   if (study.document.contains("reproduction"))
     summary["reproduction"] = RunReproduction(study, ctx, summary);
   return summary;

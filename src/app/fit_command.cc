@@ -95,8 +95,6 @@ nlohmann::json RunFit(const Study& study, const RunContext& ctx) {
   if (!plotted) warnings.push_back("no fit.png: gnuplot failed (the script fit.gp is kept)");
   WriteFileAtomically(ctx.run_dir / "fitted_actuator.toml",
                       FittedActuatorToml(study, spec, result));
-  WriteFileAtomically(ctx.run_dir / "report.md",
-                      FitReportMarkdown(study, spec, result, warnings, plotted));
   nlohmann::json summary = FitSummaryJson(study, spec, problem.start, result, warnings, plotted);
   summary["wall_time_s"] =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

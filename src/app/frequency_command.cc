@@ -102,25 +102,12 @@ json RunFrequency(const Study& study, const RunContext& ctx, Catalog& catalog, l
   PlotBode(dir, "bode", study.meta.name + ": frequency response", "frequency.csv", series,
            PhaseSpanDeg(results));
 
-  FrequencyReportHeader header;
-  header.study_name = study.meta.name;
-  header.description = study.meta.description;
-  header.method = FrequencyMethodName(spec.method);
-  header.grid = std::to_string(spec.count) + " log-spaced frequencies from " + FormatNumber(spec.low) +
-                " to " + FormatNumber(spec.high) + " Hz";
-  if (spec.Sine())
-    header.sine_setup = "Sine roads of amplitude " + FormatNumber(spec.amplitude) + " m, " +
-                        FormatNumber(spec.settle) +
-                        " s discarded, then a record of whole periods (at least 2 s) at the frequency "
-                        "adjusted to fit it. ";
-  WriteFileAtomically(dir / "report.md", FrequencyReportMarkdown(header, results, iso));
-
   std::vector<EvaluationRow> rows;
   for (long i = 0; i < nv; ++i) rows.push_back(CatalogRow(i, results[i]));
   catalog.AddEvaluations(run, rows);
 
   json summary = FrequencySummaryJson(results, iso);
-  summary["method"] = header.method;
+  summary["method"] = FrequencyMethodName(spec.method);
   summary["frequencies"] = {{"low_hz", spec.low}, {"high_hz", spec.high}, {"count", spec.count}};
   if (spec.Sine()) summary["sine"] = {{"amplitude_m", spec.amplitude}, {"settle_s", spec.settle}};
   return summary;

@@ -207,7 +207,7 @@ int main(int argc, char** argv) {
   list->add_option("--results", o.results, "Results root holding catalog.sqlite")
       ->capture_default_str();
 
-  CLI::App* report = app.add_subcommand("report", "Redraw the plots a finished run wrote (its recorded gnuplot scripts)");
+  CLI::App* report = app.add_subcommand("report", "Rebuild a finished run's report.md from its summary.json and redraw its plots");
   report->add_option("run_dir", o.out, "Run directory, e.g. results/<study>/<run-id>")->required();
 
   CLI::App* diff = app.add_subcommand("diff", "The study keys and metrics that differ between two runs");

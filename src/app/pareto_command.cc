@@ -210,9 +210,7 @@ json RunPareto(const Study& study, const RunContext& ctx, Catalog& catalog, long
   WriteFileAtomically(dir / "front.csv", ParetoFrontCsv(in));
   WriteFrontStudies(dir, study, in, ctx.jobs);
   PlotParetoFront(dir, in);
-  const json summary = ParetoSummaryJson(in);
-  WriteFileAtomically(dir / "report.md", ParetoReportMarkdown(in));
-  return summary;
+  return ParetoSummaryJson(in);
 }
 
 void RunParetoWorker(const Study& study, std::optional<std::uint64_t> seed) {

@@ -5,6 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/report_markdown.h"
+#include "results/atomic_file.h"
 #include "results/gnuplot.h"
 #include "results/plot_manifest.h"
 #include "study/study_error.h"
@@ -21,10 +23,12 @@ int RunReport(const fs::path& run_dir, bool quiet) {
     summary = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
   }
   if (!summary.is_object() || !summary.contains("kind") || !summary.contains("plot_scripts") ||
-      !fs::is_regular_file(run_dir / "study.toml"))
+      !summary.contains("configuration") || !fs::is_regular_file(run_dir / "study.toml"))
     throw StudyError(run_dir.string() +
                      ": not a run folder (a run folder holds the summary.json and study.toml "
-                     "that `afcis run` or `afcis simulate` wrote)");
+                     "that `afcis run` wrote)");
+  const std::optional<std::string> md = ReportMarkdownOf(summary, run_dir);
+  if (md) WriteFileAtomically(run_dir / "report.md", *md);
   int drawn = 0, failed = 0;
   for (const ManifestScript& s : CheckPlotManifest(summary.value("plot_scripts", nlohmann::json()),
                                                    run_dir)) {
@@ -36,8 +40,9 @@ int RunReport(const fs::path& run_dir, bool quiet) {
     (RunGnuplot(s.file.parent_path(), s.file.filename().string()) ? drawn : failed)++;
   }
   if (!quiet)
-    std::printf("%s: %d plot(s) redrawn%s; read %s\n", run_dir.c_str(), drawn,
-                failed ? (", " + std::to_string(failed) + " not drawn").c_str() : "",
+    std::printf("%s: report.md %s, %d plot(s) redrawn%s; read %s\n", run_dir.c_str(),
+                md ? "rebuilt from the run's own files" : "kept (a paper study with CSV roads: they live outside the run folder)",
+                drawn, failed ? (", " + std::to_string(failed) + " not drawn").c_str() : "",
                 (run_dir / "report.md").c_str());
   return failed ? 1 : 0;
 }

@@ -1,9 +1,10 @@
-// `afcis report RUN_DIR`: redraw a finished run's plots. A run folder holds the
-// run's summary.json (with its kind and plot_scripts) and study.toml (written by
-// `afcis run` and `afcis simulate`);
-// anything else is refused (StudyError, exit 2). Only the scripts the run wrote
-// and recorded are run, each only if unchanged (plot_manifest.h), each in its
-// own folder inside RUN_DIR, without a shell. report.md is the run's own.
+// `afcis report RUN_DIR`: rebuild a finished run's report.md from its
+// summary.json (report_markdown.h) and redraw its plots. A run folder holds the
+// summary.json (with its kind, configuration and plot_scripts) and study.toml
+// that `afcis run` wrote; anything else is refused (StudyError, exit 2).
+// Nothing outside RUN_DIR is read or run: only the scripts the run wrote and
+// recorded, each only if unchanged (plot_manifest.h), each in its own folder
+// inside RUN_DIR, without a shell.
 #pragma once
 
 #include <filesystem>

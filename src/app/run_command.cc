@@ -15,6 +15,7 @@
 #include "app/fit_command.h"
 #include "app/frequency_command.h"
 #include "app/pareto_command.h"
+#include "app/report_markdown.h"
 #include "app/run_context.h"
 #include "app/simulate_command.h"
 #include "app/study_checks.h"
@@ -44,14 +45,6 @@ nlohmann::json SimulateKind(const Study& study, const RunContext& ctx, Catalog& 
   const SimulateResult r = RunSimulate(study, ctx.run_dir);
   catalog.AddEvaluations(run, {{0, 0, "{}", r.metrics.rms_body_acc, !r.outcome.diverged,
                                 r.outcome.diverged, MetricsJson(r.metrics).dump()}});
-  std::string md = "# " + study.meta.name + "\n\n" + study.meta.description + "\n\n";
-  if (r.outcome.diverged)
-    md += "**Diverged** at t = " + SignificantText(r.outcome.divergence_time, 6) + " s (" +
-          std::string(FaultName(r.outcome.fault)) + "): the simulation stopped there; the metrics in " +
-          "`summary.json` are over the " + std::to_string(r.outcome.rows) +
-          " samples before it, not a result of the whole run.\n\n";
-  md += "One simulation: see `summary.json` for every metric.\n\n![four signals](signals.png)\n";
-  WriteFileAtomically(ctx.run_dir / "report.md", md);
   return {{"kind", "simulate"},
           {"diverged", r.outcome.diverged},
           {"outcome", OutcomeJson(r.outcome)},
@@ -187,7 +180,11 @@ RunSummary RunStudy(const Study& study, const RunOptions& options,
   result["source"] = study.source.string();
   result["configuration"] = ConfigurationJson(study);
   result["plot_scripts"] = PlotManifest(dir);
-  WriteFileAtomically(dir / "summary.json", result.dump(2) + "\n");
+  const std::string summary_text = result.dump(2) + "\n";
+  WriteFileAtomically(dir / "summary.json", summary_text);
+  // From the summary as written, exactly as `afcis report` rebuilds it.
+  if (const std::optional<std::string> md = ReportMarkdownOf(nlohmann::json::parse(summary_text), dir))
+    WriteFileAtomically(dir / "report.md", *md);
   catalog.FinishRun(run, summary.status);
   ReleaseRunLock(dir);
   return summary;

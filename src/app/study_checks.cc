@@ -15,6 +15,8 @@
 #include "study/study_error.h"
 #include "study/sweep_spec.h"
 #include "study/tune_spec.h"
+#include "tuners/frequency_response.h"
+#include "tuners/sine_response.h"
 
 namespace afcis {
 namespace {
@@ -37,6 +39,30 @@ RunEstimate TuneEstimate(const TuneSpec& spec, const Study& study, int jobs, dou
   return e;
 }
 
+// The sine roads and the ISO 8608 check stream their rows into accumulators
+// (sine_response.h, iso_road_rms.h): no trace is held, each sine record is as
+// long as PlanSineRecord makes it. Returns the steps directly (records differ).
+RunEstimate FrequencyEstimate(const FrequencySpec& spec, const SimulationConfig& config) {
+  RunEstimate e;
+  const double variants = static_cast<double>(spec.variants.size());
+  const double rate = config.controller.rate, substeps = config.simulation.substeps;
+  if (spec.Sine()) {
+    SineSettings settings;
+    settings.amplitude = spec.amplitude;
+    settings.settle = spec.settle;
+    for (double f : LogSpacedFrequencies(spec.low, spec.high, spec.count)) {
+      if (!(f > 0 && f < 0.5 * rate)) continue;  // ReadFrequencySpec refuses these
+      const SineRecord r = PlanSineRecord(f, rate, settings);
+      e.steps += variants * static_cast<double>(r.settle_samples + r.record_samples) * substeps;
+    }
+    e.simulations = variants * spec.count;
+  }
+  e.simulations += variants;  // the ISO 8608 check
+  e.steps += variants * (spec.settle + config.simulation.duration) * rate * substeps;
+  e.bytes = variants * spec.count * 1024.0;  // the responses per frequency
+  return e;
+}
+
 // Whole counts in full up to 10^12 ("50000"), beyond that as 1.23e+15.
 std::string Count(double n) {
   if (n >= 1e12) return SignificantText(n, 3);
@@ -50,6 +76,12 @@ std::string Bytes(double b) {
   int u = 0;
   while (b >= 1024 && u < 4) b /= 1024, ++u;
   return SignificantText(b, 3) + " " + units[u];
+}
+
+// "3 simulations of 1001 samples"; a frequency study's sine records differ in length.
+std::string SimulationsText(const Study& study, const RunEstimate& e) {
+  if (study.meta.kind == StudyKind::kFrequency) return Count(e.simulations) + " simulations of different lengths";
+  return Count(e.simulations) + " simulations of " + std::to_string(study.config.SampleCount() + 1) + " samples";
 }
 
 }  // namespace
@@ -86,13 +118,7 @@ RunEstimate EstimateRun(const Study& study, int jobs) {
                 points * (64.0 + 8.0 * static_cast<double>(spec.variables.size() + spec.metrics.size() + 2));
       break;
     }
-    case StudyKind::kFrequency: {
-      const FrequencySpec spec = ReadFrequencySpec(study);
-      const double variants = static_cast<double>(spec.variants.size());
-      e.simulations = spec.Sine() ? variants * spec.count : 0;
-      e.bytes = variants * (spec.Sine() ? spec.count : 1) * TraceBytes(study.config);
-      break;
-    }
+    case StudyKind::kFrequency: e = FrequencyEstimate(ReadFrequencySpec(study), study.config); break;
     case StudyKind::kFit: {
       const FitSpec spec = ReadFitSpec(study);
       // Each iteration: one residual and one Jacobian (dual numbers: ~ one more
@@ -104,7 +130,7 @@ RunEstimate EstimateRun(const Study& study, int jobs) {
       break;
     }
   }
-  e.steps = e.simulations * StepsPerSimulation(study.config);
+  if (study.meta.kind != StudyKind::kFrequency) e.steps = e.simulations * StepsPerSimulation(study.config);
   return e;
 }
 
@@ -125,15 +151,13 @@ void CheckStudyBeforeRun(const Study& study, int jobs, std::uint64_t memory_limi
                      "tune and pareto studies (make the road a sweep variable instead)");
   if (e.bytes > static_cast<double>(memory_limit))
     throw StudyError(file + ": this run needs about " + Bytes(e.bytes) + " of memory (" +
-                     Count(e.simulations) + " simulations of " +
-                     std::to_string(study.config.SampleCount() + 1) + " samples), more than the limit of " +
+                     SimulationsText(study, e) + "), more than the limit of " +
                      Bytes(static_cast<double>(memory_limit)) +
                      " (half the physical memory by default): make the study smaller or raise --max-memory");
 }
 
 std::string EstimateText(const Study& study, const RunEstimate& e, std::uint64_t memory_limit) {
-  return "# estimate: at most " + Count(e.simulations) + " simulations of " +
-         std::to_string(study.config.SampleCount() + 1) + " samples, " + Count(e.steps) +
+  return "# estimate: at most " + SimulationsText(study, e) + ", " + Count(e.steps) +
          " integrator steps, about " + Bytes(e.bytes) + " of memory (limit " +
          Bytes(static_cast<double>(memory_limit)) + ")\n";
 }

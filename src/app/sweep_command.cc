@@ -86,6 +86,16 @@ bool PassiveBaselineShared(const SweepSpec& spec) {
   });
 }
 
+// [{path, unit}] in the study's order, for the report's columns.
+json VariablesJson(const SweepSpec& spec) {
+  json list = json::array();
+  for (const SweepVariable& v : spec.variables) {
+    const KeySpec* key = FindKey(v.path);
+    list.push_back({{"path", v.path}, {"unit", v.choices.empty() && key ? std::string(key->unit) : std::string()}});
+  }
+  return list;
+}
+
 bool RoadVaries(const SweepSpec& spec) {
   return std::any_of(spec.variables.begin(), spec.variables.end(),
                      [](const SweepVariable& v) { return KeyChangesSimulationRoad(v.path); });
@@ -225,26 +235,18 @@ json RunSweep(const Study& study, const RunContext& ctx, Catalog& catalog, long 
                {"warnings", WarningsJson(DivergedWarnings(diverged, static_cast<long>(rows.size()), "points"))},
                {"complete", complete},
                {"ranked_by", RankedName(spec)},
+               {"ranked_unit", RankedUnit(spec)},
+               {"variables", VariablesJson(spec)},
+               {"feasible_rule", spec.objective ? "every constraint holds, no divergence" : "no divergence"},
+               {"road", RoadVaries(spec) ? std::string("The road varies with the points (see the parameters).")
+                                         : "Every point on the study's road (" +
+                                               std::string(RoadTypeName(study.config.road.type)) + ")."},
                {"best", point_json(best)},
                {"worst", point_json(worst)},
                {"sweep_time_s", seconds},
                {"points_per_second", seconds > 0 ? finished / seconds : 0.0},
                {"metric_units", MetricUnitsJson()}};
 
-  std::ostringstream md;
-  md << "# " << study.meta.name << ": sweep\n\n" << study.meta.description << "\n\n"
-     << method_names[static_cast<int>(spec.design.method)] << " design, " << n << " points ("
-     << rows.size() << " stored, " << finished << " computed by this run in " << Sig(seconds, 3) << " s, "
-     << diverged << " diverged)" << (complete ? "" : "; **incomplete**: `afcis run STUDY --resume` finishes it")
-     << ". Ranked by `" << RankedName(spec) << "` (lower is better). "
-     << (RoadVaries(spec) ? std::string("The road varies with the points (see the parameters).")
-                          : "Every point on the study's road (" + std::string(RoadTypeName(study.config.road.type)) + ").")
-     << "\n\n";
-  MarkdownTable t({"", "point", "parameters", RankedName(spec)});
-  for (const auto& [label, r] : {std::pair{"best", best}, std::pair{"worst", worst}})
-    if (r) t.Row({label, std::to_string(r->idx), r->parameters, Sig(Ranked(spec, *r), 6)});
-  md << t.Render() << "\n" << SweepFeasibilityMarkdown(spec, feasibility) << "All points: `points.csv`.\n\n" << (complete ? "![sweep](sweep.png)\n" : "");
-  WriteFileAtomically(dir / "report.md", md.str());
   return summary;
 }
 

@@ -169,9 +169,7 @@ nlohmann::json RunTune(const Study& study, const RunContext& ctx, Catalog& catal
   report.controller_initial = ControllerJson(initial.config);
   report.controller_tuned = controller_tuned;
   report.warnings = TuneWarnings(report, result.history.size());
-  const nlohmann::json summary = TuneSummaryJson(report);
-  WriteFileAtomically(dir / "report.md", TuneReportMarkdown(study, report, summary));
-  return summary;
+  return TuneSummaryJson(report);
 }
 
 }  // namespace afcis

@@ -133,70 +133,73 @@ std::string FittedActuatorToml(const Study& study, const FitSpec& spec,
   return out.str();
 }
 
-std::string FitReportMarkdown(const Study& study, const FitSpec& spec, const HydraulicFitResult& r,
-                           const std::vector<std::string>& warnings, bool plotted) {
+std::string FitReportMarkdown(const nlohmann::json& summary) {
+  using nlohmann::json;
+  const json& study = summary["configuration"]["study"];
+  const json& loss = summary["loss"];
+  const json& ceres = summary["ceres"];
+  const std::string mode = summary.value("mode", "");
   std::ostringstream md;
-  md << "# Fit: " << study.meta.name << "\n\n";
-  if (!study.meta.description.empty()) md << study.meta.description << "\n\n";
-  md << "Mode **" << FitModeName(spec.mode) << "**"
-     << (spec.mode == FitMode::kActuator
-             ? " (pressure and spool equations driven by the measured current and piston velocity)"
-             : " (the closed loop re-simulated with RK4 from each trace's study)")
-     << "; Jacobian " << FitJacobianName(spec.jacobian) << "; loss " << FitLossName(spec.loss);
-  if (spec.loss != FitLoss::kNone)
-    md << " (scale " << Sig(spec.loss_scale) << " of the signal RMS)";
-  md << "; " << r.residual_count << " residuals.\n\n";
-  MarkdownTable params(
-      {"parameter", "start", "fitted", "1-sigma", "1-sigma (%)", "bounds", "unit"});
-  for (const FittedParameter& p : r.parameters) {
-    std::string bounds = "[";
-    bounds.append(Sig(p.lower, 3)).append(", ").append(Sig(p.upper, 3)).append("]");
-    if (p.at_bound) bounds.append(" AT BOUND");
-    params.Row({HydraulicParameterName(p.parameter), Sig(p.start, 6), Sig(p.value, 8),
-                p.identifiable ? Sig(p.sigma, 3) : "not identifiable",
-                p.identifiable ? Sig(100 * p.relative_sigma, 3) : "-", bounds,
-                HydraulicParameterUnit(p.parameter)});
+  md << "# Fit: " << study.value("name", "") << "\n\n";
+  if (!study.value("description", "").empty()) md << study.value("description", "") << "\n\n";
+  md << "Mode **" << mode << "**"
+     << (mode == "actuator" ? " (pressure and spool equations driven by the measured current and piston velocity)"
+                            : " (the closed loop re-simulated with RK4 from each trace's study)")
+     << "; Jacobian " << summary.value("jacobian", "") << "; loss " << loss.value("type", "");
+  if (loss.value("type", "") != "none") md << " (scale " << Sig(JsonNumber(loss, "scale")) << " of the signal RMS)";
+  md << "; " << summary.value("residual_count", 0L) << " residuals.\n\n";
+  MarkdownTable params({"parameter", "start", "fitted", "1-sigma", "1-sigma (%)", "bounds", "unit"});
+  const json& order = summary["parameter_order"];
+  for (const json& name : order) {
+    const json& p = summary["parameters"][name.get<std::string>()];
+    const bool identifiable = p.value("identifiable", false);
+    params.Row({name.get<std::string>(), Sig(JsonNumber(p, "start"), 6), Sig(JsonNumber(p, "value"), 8),
+                identifiable ? Sig(JsonNumber(p, "sigma"), 3) : "not identifiable",
+                identifiable ? Sig(100 * JsonNumber(p, "relative_sigma"), 3) : "-",
+                "[" + Sig(JsonNumber(p, "lower"), 3) + ", " + Sig(JsonNumber(p, "upper"), 3) + "]" +
+                    (p.value("at_bound", false) ? " AT BOUND" : ""),
+                p.value("unit", "")});
   }
   md << params.Render() << "\n";
-  if (r.parameters.size() > 1) {
+  if (order.size() > 1) {
     std::vector<std::string> header{"correlation"};
-    for (const FittedParameter& p : r.parameters)
-      header.push_back(HydraulicParameterName(p.parameter));
+    for (const json& name : order) header.push_back(name.get<std::string>());
     MarkdownTable corr(header);
-    for (std::size_t a = 0; a < r.parameters.size(); ++a) {
-      std::vector<std::string> row{HydraulicParameterName(r.parameters[a].parameter)};
-      for (std::size_t b = 0; b < r.parameters.size(); ++b)
-        row.push_back(Sig(r.correlation(a, b), 3));
+    const json& c = summary["correlation"];
+    for (std::size_t a = 0; a < order.size(); ++a) {
+      std::vector<std::string> row{order[a].get<std::string>()};
+      for (std::size_t b = 0; b < order.size(); ++b)
+        row.push_back(Sig(a < c.size() && b < c[a].size() && c[a][b].is_number() ? c[a][b].get<double>()
+                                                                               : std::nan(""), 3));
       corr.Row(row);
     }
     md << corr.Render() << "\n";
   }
+  const json& rms = summary["rms_residual"];
   MarkdownTable res({"set", "trace", "signal", "RMS error", "RMS measured", "relative (%)"});
-  auto rows = [&](const char* set, const std::vector<TraceFit>& fits) {
-    for (const TraceFit& t : fits)
-      for (const SignalFit& s : t.signals)
-        res.Row({set, t.label, std::string(TraceColumnName(s.column)),
-                 t.diverged ? "diverged" : Sig(s.rms_error, 4), Sig(s.rms_measured, 4),
-                 t.diverged ? "-" : Sig(100 * s.Relative(), 3)});
-  };
-  rows("fit", r.fit_traces);
-  rows("holdout", r.holdout_traces);
-  md << "RMS residuals (pooled relative: fit " << Sig(100 * r.rms_fit, 3) << " %"
-     << (r.holdout_traces.empty() ? std::string()
-                                  : ", holdout " + Sig(100 * r.rms_holdout, 3) + " %")
+  for (const auto& [set, key] : {std::pair{"fit", "fit_traces"}, std::pair{"holdout", "holdout_traces"}})
+    for (const json& t : rms[key]) {
+      const bool diverged = t.value("diverged", false);
+      for (const auto& [signal, f] : t["signals"].items())
+        res.Row({set, t.value("path", ""), signal, diverged ? "diverged" : Sig(JsonNumber(f, "rms_error"), 4),
+                 Sig(JsonNumber(f, "rms_measured"), 4), diverged ? "-" : Sig(100 * JsonNumber(f, "relative"), 3)});
+    }
+  md << "RMS residuals (pooled relative: fit " << Sig(100 * JsonNumber(rms, "fit"), 3) << " %"
+     << (rms["holdout_traces"].empty() ? std::string() : ", holdout " + Sig(100 * JsonNumber(rms, "holdout"), 3) + " %")
      << "):\n\n"
      << res.Render() << "\n";
-  if (!warnings.empty()) {
+  if (!summary["warnings"].empty()) {
     md << "## Warnings\n\n";
-    for (const std::string& w : warnings) md << "- " << w << "\n";
+    for (const json& w : summary["warnings"]) md << "- " << w.value("message", "") << "\n";
     md << "\n";
   }
-  md << "Ceres: " << r.termination << " after " << r.iterations << " iterations in "
-     << Sig(r.solve_time_s, 3) << " s (covariance " << Sig(r.covariance_time_s, 3) << " s).\n\n"
+  md << "Ceres: " << ceres.value("termination", "") << " after " << ceres.value("iterations", 0L)
+     << " iterations in " << Sig(JsonNumber(ceres, "solve_time_s"), 3) << " s (covariance "
+     << Sig(JsonNumber(ceres, "covariance_time_s"), 3) << " s).\n\n"
      << "```\n"
-     << r.brief_report << "\n```\n\n"
+     << ceres.value("brief_report", "") << "\n```\n\n"
      << "The fitted parameters as a study section: `fitted_actuator.toml`.\n\n";
-  if (plotted) md << "![measured vs fitted](fit.png)\n";
+  if (!summary["files"].value("plot", "").empty()) md << "![measured vs fitted](fit.png)\n";
   return md.str();
 }
 

@@ -29,9 +29,9 @@ std::string FitPlotScript(const std::string& title, const std::vector<FitPlotPan
 std::string FittedActuatorToml(const Study& study, const FitSpec& spec,
                                const HydraulicFitResult& result);
 
-std::string FitReportMarkdown(const Study& study, const FitSpec& spec,
-                              const HydraulicFitResult& result,
-                              const std::vector<std::string>& warnings, bool plotted);
+// report.md from the run's whole summary.json alone (FitSummaryJson), so
+// `afcis report` rebuilds it.
+std::string FitReportMarkdown(const nlohmann::json& summary);
 
 // summary.json of a fit run (without the wall time); `start` holds the values
 // of the parameters that were not fitted.

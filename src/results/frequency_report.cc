@@ -6,6 +6,7 @@
 
 #include "base/number_text.h"
 #include "results/report_table.h"
+#include "results/summary_json.h"
 
 namespace afcis {
 namespace {
@@ -36,8 +37,24 @@ std::string PeakText(const PeakGain& p) {
   return Sig(p.gain, 4) + " at " + Sig(p.frequency_hz, 3) + " Hz (" + Sig(Db(p.gain), 3) + " dB)";
 }
 
-std::string ModeText(const LoopMode& m) {
-  return Sig(m.frequency_hz, 4) + " Hz, damping " + Sig(m.damping, 3);
+std::string PeakText(const json& p) { return PeakText(PeakGain{JsonNumber(p, "gain"), JsonNumber(p, "frequency_hz")}); }
+
+std::string ModeText(const json& m) {
+  return Sig(JsonNumber(m, "frequency_hz"), 4) + " Hz, damping " + Sig(JsonNumber(m, "damping"), 3);
+}
+
+// Per output, the largest harmonic distortion over the sine points and where.
+json MaxDistortionJson(const std::vector<SinePoint>& sine) {
+  json j = json::object();
+  for (int o = 0; o < kResponseOutputs; ++o) {
+    PeakGain worst{std::nan(""), std::nan("")};
+    for (const SinePoint& s : sine)
+      if (!std::isnan(s.distortion[o]) && (std::isnan(worst.gain) || s.distortion[o] > worst.gain))
+        worst = {s.distortion[o], s.frequency_hz};
+    j[std::string(ResponseOutputName(kResponseOutputList[o]))] = {{"value", worst.gain},
+                                                                  {"frequency_hz", worst.frequency_hz}};
+  }
+  return j;
 }
 
 json ModeJson(const LoopMode& m) {
@@ -178,6 +195,7 @@ json FrequencySummaryJson(const std::vector<FrequencyVariantResult>& variants, c
       long diverged = 0;
       for (const SinePoint& s : v.sine) diverged += s.outcome.diverged;
       entry["sine_diverged_points"] = diverged;
+      entry["max_distortion"] = MaxDistortionJson(v.sine);
     }
     list.push_back(entry);
   }
@@ -194,77 +212,87 @@ json FrequencySummaryJson(const std::vector<FrequencyVariantResult>& variants, c
             {"speed_mps", iso.road.speed},
             {"band_low", iso.road.band_low},
             {"band_high", iso.road.band_high},
+            {"count", iso.road.count},
+            {"seed", iso.road.seed},
             {"settle_s", iso.settle},
             {"duration_s", iso.duration}}}};
 }
 
-std::string FrequencyReportMarkdown(const FrequencyReportHeader& header,
-                                    const std::vector<FrequencyVariantResult>& variants,
-                                    const IsoCheck& iso) {
+std::string FrequencyReportMarkdown(const json& summary) {
+  const json& study = summary["configuration"]["study"];
+  const json& variants = summary["variants"];
+  const json& f = summary["frequencies"];
   std::ostringstream md;
-  md << "# " << header.study_name << ": frequency response\n\n";
-  if (!header.description.empty()) md << header.description << "\n\n";
-  md << "Method `" << header.method << "`: " << header.grid << ". " << header.sine_setup
-     << "Gains are the complex ratio of each output's first harmonic to the road's, at the controller's "
+  md << "# " << study.value("name", "") << ": frequency response\n\n";
+  if (!study.value("description", "").empty()) md << study.value("description", "") << "\n\n";
+  md << "Method `" << summary.value("method", "") << "`: " << f.value("count", 0L)
+     << " log-spaced frequencies from " << FormatNumber(JsonNumber(f, "low_hz")) << " to "
+     << FormatNumber(JsonNumber(f, "high_hz")) << " Hz. ";
+  if (summary.contains("sine"))
+    md << "Sine roads of amplitude " << FormatNumber(JsonNumber(summary["sine"], "amplitude_m")) << " m, "
+       << FormatNumber(JsonNumber(summary["sine"], "settle_s"))
+       << " s discarded, then a record of whole periods (at least 2 s) at the frequency adjusted to fit it. ";
+  md << "Gains are the complex ratio of each output's first harmonic to the road's, at the controller's "
         "samples (body acceleration in (m/s^2)/m, the others m/m). All points: `frequency.csv`; modes: "
         "`modes.csv`.\n\n![Bode plots](bode.png)\n\n## Peak gains\n\n";
   MarkdownTable peaks({"variant", "method", "body_disp", "body_acc", "susp_defl", "tyre_defl"});
-  for (const FrequencyVariantResult& v : variants) {
-    auto row = [&](const char* method, auto peak_of) {
-      std::vector<std::string> cells{v.name, method};
-      for (int o = 0; o < kResponseOutputs; ++o) cells.push_back(PeakText(peak_of(o)));
+  for (const json& v : variants)
+    for (const char* method : {"linear", "sine"}) {
+      if (!v["peaks"].contains(method)) continue;
+      std::vector<std::string> cells{v.value("name", ""), method};
+      for (ResponseOutput o : kResponseOutputList)
+        cells.push_back(PeakText(v["peaks"][method][std::string(ResponseOutputName(o))]));
       peaks.Row(cells);
-    };
-    if (!v.linear.empty()) row("linear", [&](int o) { return LinearPeak(v.linear, o); });
-    if (!v.sine.empty()) row("sine", [&](int o) { return SinePeak(v.sine, o); });
-  }
+    }
   md << peaks.Render() << "\n## Closed-loop modes\n\nEigenvalues lambda of the linearised sampled-data loop, "
      << "s = ln(lambda) / T; the body mode is the stable oscillatory mode in which the body moves most "
         "relative to the wheel.\n\n";
   MarkdownTable modes({"variant", "stable", "body mode", "shaper (type, design: frequency, damping)", "all modes"});
-  for (const FrequencyVariantResult& v : variants) {
+  for (const json& v : variants) {
     std::string all;
-    for (const LoopMode& m : v.modes) all += (all.empty() ? "" : "; ") + ModeText(m);
-    const ShaperMode& p = v.shaper.primary;
-    const std::string shaper =
-        p.type == ShaperType::kNone
-            ? "none"
-            : std::string(ShaperTypeName(p.type)) + ", " +
-                  (v.shaper.design == ShaperDesign::kClosedLoop ? "closed_loop" : "fixed") + ": " +
-                  Sig(p.frequency, 4) + " Hz, " + Sig(p.damping, 3);
-    modes.Row({v.name, v.stable ? "yes" : "**no**", v.body_mode ? ModeText(*v.body_mode) : "none", shaper, all});
+    for (const json& m : summary["modes"][v.value("name", "")]) all += (all.empty() ? "" : "; ") + ModeText(m);
+    const json& p = v["shaper"];
+    const std::string shaper = p.value("type", "") == "none"
+                                   ? "none"
+                                   : p.value("type", "") + ", " + p.value("design", "") + ": " +
+                                         Sig(JsonNumber(p, "frequency_hz"), 4) + " Hz, " +
+                                         Sig(JsonNumber(p, "damping"), 3);
+    modes.Row({v.value("name", ""), v.value("stable", false) ? "yes" : "**no**",
+               v["body_mode"].is_object() ? ModeText(v["body_mode"]) : "none", shaper, all});
   }
+  const json& iso = summary["iso8608_check"];
+  const double speed = JsonNumber(iso, "speed_mps");
   md << modes.Render() << "\n## RMS on an ISO 8608 road: linear prediction and simulation\n\n"
-     << "Class " << iso.road.road_class << " at " << Sig(iso.road.speed) << " m/s, band " << Sig(iso.road.band_low)
-     << "-" << Sig(iso.road.band_high) << " cycle/m (" << Sig(iso.road.speed * iso.road.band_low, 3) << "-"
-     << Sig(iso.road.speed * iso.road.band_high, 3) << " Hz). Predicted: sqrt(integral of |H(f)|^2 G(f) df) "
+     << "Class " << iso.value("class", "") << " at " << Sig(speed) << " m/s, band " << Sig(JsonNumber(iso, "band_low"))
+     << "-" << Sig(JsonNumber(iso, "band_high")) << " cycle/m (" << Sig(speed * JsonNumber(iso, "band_low"), 3) << "-"
+     << Sig(speed * JsonNumber(iso, "band_high"), 3) << " Hz). Predicted: sqrt(integral of |H(f)|^2 G(f) df) "
      << "with the road's temporal PSD G(f) = Gd(f/v)/v; simulated: the nonlinear model on the road's "
-     << "realisation (" << iso.road.count << " sinusoids, seed " << iso.road.seed << "), RMS over "
-     << Sig(iso.duration) << " s after " << Sig(iso.settle) << " s. The ratio shows how linear the loop is on "
-     << "this road (and the realisation's own scatter).\n\n";
+     << "realisation (" << iso.value("count", 0L) << " sinusoids, seed " << iso.value("seed", 0L) << "), RMS over "
+     << Sig(JsonNumber(iso, "duration_s")) << " s after " << Sig(JsonNumber(iso, "settle_s"))
+     << " s. The ratio shows how linear the loop is on this road (and the realisation's own scatter).\n\n";
   MarkdownTable rms({"variant", "body_disp (m)", "body_acc (m/s^2)", "susp_defl (m)", "tyre_defl (m)"});
-  for (const FrequencyVariantResult& v : variants) {
-    std::vector<std::string> cells{v.name + (v.simulated_rms.outcome.diverged ? " (diverged)" : "")};
-    for (int o = 0; o < kResponseOutputs; ++o)
-      cells.push_back(Sig(v.predicted_rms[o], 4) + " / " + Sig(v.simulated_rms.rms[o], 4) + " (" +
-                      Sig(v.simulated_rms.rms[o] / v.predicted_rms[o], 3) + ")");
+  for (const json& v : variants) {
+    const json& r = v["iso8608_rms"];
+    std::vector<std::string> cells{v.value("name", "") + (r.value("simulation_diverged", false) ? " (diverged)" : "")};
+    for (ResponseOutput o : kResponseOutputList) {
+      const std::string name(ResponseOutputName(o));
+      const double predicted = JsonNumber(r["predicted"], name.c_str());
+      const double simulated = JsonNumber(r["simulated"], name.c_str());
+      cells.push_back(Sig(predicted, 4) + " / " + Sig(simulated, 4) + " (" + Sig(simulated / predicted, 3) + ")");
+    }
     rms.Row(cells);
   }
   md << "Each cell: predicted / simulated (simulated / predicted).\n\n" << rms.Render();
-  bool any_sine = false;
-  for (const FrequencyVariantResult& v : variants) any_sine = any_sine || !v.sine.empty();
-  if (any_sine) {
+  if (summary.contains("sine")) {
     md << "\n## Harmonic distortion (sine)\n\nRMS of the remainder over the fundamental's RMS, the largest over "
           "the frequencies:\n\n";
     MarkdownTable d({"variant", "body_disp", "body_acc", "susp_defl", "tyre_defl"});
-    for (const FrequencyVariantResult& v : variants) {
-      std::vector<std::string> cells{v.name};
-      for (int o = 0; o < kResponseOutputs; ++o) {
-        PeakGain worst{std::nan(""), std::nan("")};
-        for (const SinePoint& s : v.sine)
-          if (!std::isnan(s.distortion[o]) && (std::isnan(worst.gain) || s.distortion[o] > worst.gain))
-            worst = {s.distortion[o], s.frequency_hz};
-        cells.push_back(std::isnan(worst.gain) ? "n/a" : Sig(worst.gain, 3) + " at " + Sig(worst.frequency_hz, 3) + " Hz");
+    for (const json& v : variants) {
+      std::vector<std::string> cells{v.value("name", "")};
+      for (ResponseOutput o : kResponseOutputList) {
+        const json& w = v["max_distortion"][std::string(ResponseOutputName(o))];
+        const double value = JsonNumber(w, "value");
+        cells.push_back(std::isnan(value) ? "n/a" : Sig(value, 3) + " at " + Sig(JsonNumber(w, "frequency_hz"), 3) + " Hz");
       }
       d.Row(cells);
     }

@@ -66,15 +66,9 @@ std::string ModesCsv(const std::vector<FrequencyVariantResult>& variants);
 nlohmann::json FrequencySummaryJson(const std::vector<FrequencyVariantResult>& variants,
                                     const IsoCheck& iso);
 
-struct FrequencyReportHeader {
-  std::string study_name;
-  std::string description;
-  std::string method;      // "linear", "sine", "both"
-  std::string grid;        // "200 log-spaced frequencies from 0.1 to 30 Hz"
-  std::string sine_setup;  // empty without sine
-};
-std::string FrequencyReportMarkdown(const FrequencyReportHeader& header,
-                                    const std::vector<FrequencyVariantResult>& variants,
-                                    const IsoCheck& iso);
+// report.md from the run's whole summary.json alone (FrequencySummaryJson plus
+// "method", "frequencies", "sine" and the common keys), so `afcis report`
+// rebuilds it.
+std::string FrequencyReportMarkdown(const nlohmann::json& summary);
 
 }  // namespace afcis

@@ -1,6 +1,7 @@
 #include "results/pareto_report.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
@@ -37,15 +38,22 @@ json ObjectivesJson(const ParetoReportInputs& in, const std::vector<double>& f) 
   return j;
 }
 
+json VariableNamesJson(const ParetoReportInputs& in) {
+  json names = json::array();
+  for (const SearchVariable& v : in.spec.tune.variables) names.push_back(v.name);
+  return names;
+}
+
 json ExtrasJson(const std::vector<double>& extras) {
   json j = json::object();
   for (std::size_t m = 0; m < kMetricTable.size(); ++m) j[std::string(kMetricTable[m].name)] = extras.at(m);
   return j;
 }
 
-std::string ObjectiveLabel(const ParetoReportInputs& in, std::size_t j) {
-  const MetricInfo& m = in.spec.objectives[j];
-  return std::string(m.name) + (in.spec.normalise ? " / passive" : " (" + std::string(m.unit) + ")");
+// "rms_body_acc / passive" or "rms_body_acc (m/s^2)", from the summary.
+std::string ObjectiveLabel(const json& summary, const std::string& name) {
+  return name + (summary.value("normalise", false) ? " / passive"
+                                                   : " (" + summary["metric_units"].value(name, "") + ")");
 }
 
 // Front points shown in the report: all of a short front, else evenly spaced
@@ -60,6 +68,19 @@ std::vector<std::size_t> TablePoints(const ParetoReportInputs& in) {
     std::sort(points.begin(), points.end());
   }
   return points;
+}
+
+// The front points report.md shows, each {point, evaluation, parameters, objectives}.
+json FrontTableJson(const ParetoReportInputs& in) {
+  json rows = json::array();
+  for (std::size_t p : TablePoints(in)) {
+    const MooEvaluation& e = At(in, in.front[p]);
+    rows.push_back({{"point", p},
+                    {"evaluation", in.front[p]},
+                    {"parameters", ParametersJson(in, e.x)},
+                    {"objectives", ObjectivesJson(in, e.value.objectives)}});
+  }
+  return rows;
 }
 
 }  // namespace
@@ -150,52 +171,66 @@ json ParetoSummaryJson(const ParetoReportInputs& in) {
               {"interrupted", in.interrupted},
               {"search_time_s", in.search_time_s},
               {"front", "front.csv"},
+              {"front_table", FrontTableJson(in)},
+              {"variables", VariableNamesJson(in)},
+              {"reference_given", !in.spec.reference.empty()},
               {"warnings", WarningsJson(ParetoWarnings(in))},
               {"metric_units", MetricUnitsJson()}};
 }
 
-std::string ParetoReportMarkdown(const ParetoReportInputs& in) {
-  const std::string warnings = WarningsMarkdown(ParetoWarnings(in));
-  const ParetoSpec& spec = in.spec;
+std::string ParetoReportMarkdown(const json& summary) {
+  const json& study = summary["configuration"]["study"];
+  std::vector<std::string> objectives;
+  for (const json& o : summary["objectives"]) objectives.push_back(o.get<std::string>());
+  const std::string method = summary.value("method", "");
   std::ostringstream md;
-  md << "# " << in.study.meta.name << ": Pareto front\n\n";
-  if (!in.study.meta.description.empty()) md << in.study.meta.description << "\n\n";
-  md << "Objectives (minimised" << (spec.normalise ? ", each divided by the passive car's" : "") << "): ";
-  for (std::size_t j = 0; j < spec.objectives.size(); ++j) md << (j ? ", " : "") << "`" << spec.objectives[j].name << "`";
-  md << ". Method `" << MethodName(spec.method) << "`"
-     << (spec.method == ParetoMethod::kEpsilon ? " (NLopt `" + spec.tune.search.algorithm + "` per subproblem)" : "")
-     << ": " << in.records.size() << " evaluations in " << in.units << " work units (" << Sig(in.search_time_s, 3)
-     << " s of search in this run)" << (in.interrupted ? "; **interrupted**: `afcis run STUDY --resume` finishes it" : "") << ".\n\n"
-     << "The front: " << in.front.size() << " non-dominated feasible evaluations (`front.csv`). Hypervolume "
-     << Sig(in.hypervolume, 6) << " against the reference point (";
-  for (std::size_t j = 0; j < in.reference.size(); ++j) md << (j ? ", " : "") << Sig(in.reference[j], 6);
-  md << ")" << (spec.reference.empty() ? ", the passive car" : "") << ".\n\n";
-  if (in.knee) {
-    const MooEvaluation& e = At(in, in.front[*in.knee]);
-    md << "## Knee\n\nFront point " << *in.knee << " (evaluation " << in.front[*in.knee]
+  md << "# " << study.value("name", "") << ": Pareto front\n\n";
+  if (!study.value("description", "").empty()) md << study.value("description", "") << "\n\n";
+  md << "Objectives (minimised" << (summary.value("normalise", false) ? ", each divided by the passive car's" : "")
+     << "): ";
+  for (std::size_t j = 0; j < objectives.size(); ++j) md << (j ? ", " : "") << "`" << objectives[j] << "`";
+  md << ". Method `" << method << "`"
+     << (method == "epsilon" ? " (NLopt `" + summary.value("algorithm", "") + "` per subproblem)" : "") << ": "
+     << summary.value("evaluations", 0L) << " evaluations in " << summary.value("units", 0L) << " work units ("
+     << Sig(JsonNumber(summary, "search_time_s"), 3) << " s of search in this run)"
+     << (summary.value("interrupted", false) ? "; **interrupted**: `afcis run STUDY --resume` finishes it" : "")
+     << ".\n\nThe front: " << summary.value("front_size", 0L)
+     << " non-dominated feasible evaluations (`front.csv`). Hypervolume " << Sig(JsonNumber(summary, "hypervolume"), 6)
+     << " against the reference point (";
+  const json& reference = summary["reference_point"];
+  for (std::size_t j = 0; j < reference.size(); ++j)
+    md << (j ? ", " : "") << Sig(reference[j].is_number() ? reference[j].get<double>() : std::nan(""), 6);
+  md << ")" << (summary.value("reference_given", false) ? "" : ", the passive car") << ".\n\n";
+  const json& knee = summary["knee"];
+  if (knee.is_object()) {
+    md << "## Knee\n\nFront point " << knee.value("point", 0L) << " (evaluation " << knee.value("evaluation", 0L)
        << "): `afcis simulate knee.toml` reproduces it.\n\n";
     MarkdownTable t({"", "value"});
-    for (std::size_t i = 0; i < e.x.size(); ++i) t.Row({"`" + spec.tune.variables[i].name + "`", Sig(e.x[i], 6)});
-    for (std::size_t j = 0; j < spec.objectives.size(); ++j) t.Row({ObjectiveLabel(in, j), Sig(e.value.objectives[j], 6)});
+    for (const json& v : summary["variables"])
+      t.Row({"`" + v.get<std::string>() + "`", Sig(JsonNumber(knee["parameters"], v.get<std::string>().c_str()), 6)});
+    for (const std::string& o : objectives) t.Row({ObjectiveLabel(summary, o), Sig(JsonNumber(knee["objectives"], o.c_str()), 6)});
     md << t.Render() << "\n";
   }
   md << "## Front\n\n";
   std::vector<std::string> header{"point"};
-  for (const SearchVariable& v : spec.tune.variables) header.push_back("`" + v.name + "`");
-  for (std::size_t j = 0; j < spec.objectives.size(); ++j) header.push_back(ObjectiveLabel(in, j));
+  for (const json& v : summary["variables"]) header.push_back("`" + v.get<std::string>() + "`");
+  for (const std::string& o : objectives) header.push_back(ObjectiveLabel(summary, o));
   MarkdownTable t(header);
-  for (std::size_t p : TablePoints(in)) {
-    const MooEvaluation& e = At(in, in.front[p]);
-    std::vector<std::string> row{std::to_string(p) + (in.knee && p == *in.knee ? " (knee)" : "")};
-    for (double x : e.x) row.push_back(Sig(x, 5));
-    for (double f : e.value.objectives) row.push_back(Sig(f, 5));
+  const long knee_point = knee.is_object() ? knee.value("point", -1L) : -1L;
+  for (const json& r : summary["front_table"]) {
+    const long p = r.value("point", 0L);
+    std::vector<std::string> row{std::to_string(p) + (p == knee_point ? " (knee)" : "")};
+    for (const json& v : summary["variables"]) row.push_back(Sig(JsonNumber(r["parameters"], v.get<std::string>().c_str()), 5));
+    for (const std::string& o : objectives) row.push_back(Sig(JsonNumber(r["objectives"], o.c_str()), 5));
     t.Row(row);
   }
   md << t.Render() << "\n"
-     << (in.front.size() > kFrontTableRows ? "Evenly spaced points of the front; all of them in `front.csv`. " : "")
+     << (summary.value("front_size", 0UL) > summary["front_table"].size()
+             ? "Evenly spaced points of the front; all of them in `front.csv`. "
+             : "")
      << "Each front point is a simulate study, `front/NNN.toml` (NNN = point); `afcis simulate` of it gives "
         "its metrics.\n\n![front](front.png)\n";
-  md << warnings;
+  md << WarningsMarkdown(summary["warnings"]);
   return md.str();
 }
 

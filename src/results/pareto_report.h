@@ -47,6 +47,8 @@ std::string FrontPointFile(std::size_t point, std::size_t count);
 std::string ParetoHistoryCsv(const ParetoReportInputs& in);
 std::string ParetoFrontCsv(const ParetoReportInputs& in);
 nlohmann::json ParetoSummaryJson(const ParetoReportInputs& in);
-std::string ParetoReportMarkdown(const ParetoReportInputs& in);
+// report.md from the run's whole summary.json alone (ParetoSummaryJson plus the
+// common keys), so `afcis report` rebuilds it.
+std::string ParetoReportMarkdown(const nlohmann::json& summary);
 
 }  // namespace afcis

@@ -66,11 +66,12 @@ nlohmann::json WarningsJson(const std::vector<RunWarning>& warnings) {
   return j;
 }
 
-std::string WarningsMarkdown(const std::vector<RunWarning>& warnings) {
-  if (warnings.empty()) return "";
+std::string WarningsMarkdown(const nlohmann::json& warnings) {
+  if (!warnings.is_array() || warnings.empty()) return "";
   std::ostringstream md;
   md << "## Warnings\n\n";
-  for (const RunWarning& w : warnings) md << "- **" << w.code << "**: " << w.message << "\n";
+  for (const nlohmann::json& w : warnings)
+    md << "- **" << w.value("code", "") << "**: " << w.value("message", "") << "\n";
   md << "\n";
   return md.str();
 }

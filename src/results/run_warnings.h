@@ -41,7 +41,8 @@ std::vector<RunWarning> MetricWarnings(const std::string& where, const Metrics& 
 std::vector<RunWarning> DivergedWarnings(long diverged, long total, const std::string& what);
 
 nlohmann::json WarningsJson(const std::vector<RunWarning>& warnings);
-// "## Warnings" and one bullet per warning; "" when there is none.
-std::string WarningsMarkdown(const std::vector<RunWarning>& warnings);
+// "## Warnings" and one bullet per warning of a summary.json "warnings" list;
+// "" when there is none.
+std::string WarningsMarkdown(const nlohmann::json& warnings);
 
 }  // namespace afcis

@@ -1,5 +1,7 @@
 #include "results/summary_json.h"
 
+#include <cmath>
+
 #include "study/resolved_study.h"
 
 #include <sstream>
@@ -11,6 +13,17 @@ nlohmann::json MetricsJson(const Metrics& metrics) {
   nlohmann::json j = nlohmann::json::object();
   for (const MetricInfo& info : kMetricTable) j[std::string(info.name)] = metrics.*info.member;
   return j;
+}
+
+Metrics MetricsFromJson(const nlohmann::json& j) {
+  Metrics m;
+  for (const MetricInfo& info : kMetricTable) m.*info.member = JsonNumber(j, std::string(info.name).c_str());
+  return m;
+}
+
+double JsonNumber(const nlohmann::json& object, const char* key) {
+  const auto it = object.find(key);
+  return it != object.end() && it->is_number() ? it->get<double>() : std::nan("");
 }
 
 nlohmann::json MetricUnitsJson() {

@@ -68,29 +68,6 @@ SweepFeasibility SweepFeasibilityOf(const SweepSpec& spec, const std::vector<Eva
   return f;
 }
 
-std::string SweepFeasibilityMarkdown(const SweepSpec& spec, const SweepFeasibility& f) {
-  std::ostringstream md;
-  md << "## Feasibility\n\n" << f.feasible << " of " << f.feasible + f.infeasible << " points feasible"
-     << (spec.objective ? " (every constraint holds, no divergence)" : " (no divergence)") << "; "
-     << f.infeasible << " infeasible" << (f.infeasible ? ", drawn as red crosses in `sweep.png`." : ".") << "\n\n";
-  if (f.infeasible == 0) return md.str();
-  MarkdownTable t({"variable", "infeasible points span"});
-  for (const SweepVariable& v : spec.variables) {
-    const json& r = f.infeasible_ranges[v.path];
-    std::string span;
-    if (r.contains("values")) {
-      for (const auto& x : r["values"]) span += (span.empty() ? "" : ", ") + x.get<std::string>();
-    } else {
-      const std::string unit = r["unit"].get<std::string>();
-      span = Sig(r["min"].get<double>(), 6) + " to " + Sig(r["max"].get<double>(), 6) +
-             (unit.empty() || unit == "-" ? "" : " " + unit);
-    }
-    t.Row({"`" + v.path + "`", span});
-  }
-  md << t.Render() << "\n";
-  return md.str();
-}
-
 std::string AxisLabel(const std::string& path) {
   const KeySpec* key = FindKey(path);
   if (!key || key->unit.empty()) return path;

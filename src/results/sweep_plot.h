@@ -25,8 +25,6 @@ struct SweepFeasibility {
 };
 
 SweepFeasibility SweepFeasibilityOf(const SweepSpec& spec, const std::vector<EvaluationRow>& rows);
-// "## Feasibility" for report.md.
-std::string SweepFeasibilityMarkdown(const SweepSpec& spec, const SweepFeasibility& f);
 
 // "controller.kp (N/m)": the path and the unit of its study key.
 std::string AxisLabel(const std::string& path);

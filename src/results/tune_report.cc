@@ -71,35 +71,54 @@ std::string OverridesText(const json& overrides) {
   return text.empty() ? "none" : text;
 }
 
-std::string ScenarioSections(const TuneReportInputs& in) {
+std::string MetricsTable(const json& initial, const json& tuned) {
+  return MetricsTable(MetricsFromJson(initial), MetricsFromJson(tuned));
+}
+
+// The per-scenario tables and the constraint values per scenario, from the
+// summary's "scenarios" and "constraints".
+std::string ScenarioSections(const json& summary) {
   std::ostringstream md;
-  md << "## Per scenario\n\nThe objective (" << (in.spec.objective.aggregate == Aggregate::kMax ? "max" : "mean")
+  md << "## Per scenario\n\nThe objective (" << summary.value("aggregate", "mean")
      << " over the scenarios) and the constraints (max over the scenarios) were measured on these roads. "
      << "`afcis simulate <scenario>/initial.toml` and `<scenario>/tuned.toml` reproduce each table.\n\n";
-  for (const ScenarioResult& s : in.scenarios) {
-    md << "### Scenario `" << s.name << "` (road " << s.road << "; overrides " << OverridesText(s.overrides)
-       << "; `" << s.dir << "/`)\n\n"
-       << MetricsTable(s.initial, s.tuned) << "\n";
+  const json& scenarios = summary["scenarios"];
+  for (const json& s : scenarios) {
+    const std::string dir = s.value("tuned_study", "");
+    md << "### Scenario `" << s.value("name", "") << "` (road " << s.value("road", "") << "; overrides "
+       << OverridesText(s["overrides"]) << "; `" << dir.substr(0, dir.rfind('/')) << "/`)\n\n"
+       << MetricsTable(s["initial"], s["tuned"]) << "\n";
   }
-  if (in.spec.objective.constraints.empty()) return md.str();
+  if (summary["constraints"].empty()) return md.str();
   std::vector<std::string> header{"constraint"};
-  for (const ScenarioResult& s : in.scenarios) header.push_back(s.name);
+  for (const json& s : scenarios) header.push_back(s.value("name", ""));
   header.insert(header.end(), {"worst (scenario)", "holds"});
   MarkdownTable t(header);
-  for (const MetricConstraint& k : in.spec.objective.constraints) {
-    std::vector<std::string> row{"`" + std::string(k.metric.name) + " <= " + Sig(k.max) + "`"};
-    const ScenarioResult* worst = nullptr;
-    for (const ScenarioResult& s : in.scenarios) {
-      row.push_back(Sig(s.tuned.*k.metric.member, 6));
-      if (!worst || s.tuned.*k.metric.member > worst->tuned.*k.metric.member) worst = &s;
-    }
-    const double value = worst ? worst->tuned.*k.metric.member : 0.0;
-    row.push_back(worst ? Sig(value, 6) + " (" + worst->name + ")" : "-");
-    row.push_back(value <= k.max ? "yes" : "**no**");
+  for (const json& c : summary["constraints"]) {
+    std::vector<std::string> row{"`" + c.value("metric", "") + " <= " + Sig(JsonNumber(c, "max")) + "`"};
+    for (const json& s : scenarios) row.push_back(Sig(JsonNumber(c["per_scenario"], s.value("name", "").c_str()), 6));
+    row.push_back(c["worst_scenario"].is_string()
+                      ? Sig(JsonNumber(c, "tuned_value"), 6) + " (" + c.value("worst_scenario", "") + ")"
+                      : "-");
+    row.push_back(c.value("holds", false) ? "yes" : "**no**");
     t.Row(row);
   }
   md << "Constraints, tuned value per scenario:\n\n" << t.Render() << "\n";
   return md.str();
+}
+
+json VariablesJson(const TuneReportInputs& in) {
+  json list = json::array();
+  for (std::size_t i = 0; i < in.spec.variables.size(); ++i) {
+    const SearchVariable& v = in.spec.variables[i];
+    list.push_back({{"path", v.name},
+                    {"initial", v.initial},
+                    {"lower", v.lower},
+                    {"upper", v.upper},
+                    {"scale", v.log_scale ? "log" : "linear"},
+                    {"tuned", in.result.best_x[i]}});
+  }
+  return list;
 }
 
 }  // namespace
@@ -184,6 +203,10 @@ json TuneSummaryJson(const TuneReportInputs& in) {
       {"native_constraints", in.result.native_constraints},
       {"interrupted", in.result.interrupted},
       {"evaluations", static_cast<long>(in.result.history.size())},
+      {"starts_requested", in.spec.search.starts},
+      {"variables", VariablesJson(in)},
+      {"aggregate", in.spec.objective.aggregate == Aggregate::kMax ? "max" : "mean"},
+      {"scenarios_given", in.scenarios_given},
       {"diverged_evaluations", in.diverged},
       {"search_time_s", in.search_time_s},
       {"best",
@@ -210,34 +233,37 @@ json TuneSummaryJson(const TuneReportInputs& in) {
       {"metric_units", MetricUnitsJson()}};
 }
 
-std::string TuneReportMarkdown(const Study& study, const TuneReportInputs& in, const json& summary) {
+std::string TuneReportMarkdown(const json& summary) {
+  const json& study = summary["configuration"]["study"];
+  const json& best = summary["best"];
   std::ostringstream md;
-  md << "# " << study.meta.name << ": tuning\n\n";
-  if (!study.meta.description.empty()) md << study.meta.description << "\n\n";
-  md << "NLopt `" << in.spec.search.algorithm << "`, " << in.result.history.size() << " evaluations over "
-     << in.spec.search.starts << " start(s) in " << Sig(in.search_time_s, 3) << " s ("
-     << (in.result.native_constraints ? "native constraints" : "constraints as a penalty") << ")"
-     << (in.result.interrupted ? ", **interrupted**: best so far" : "") << ". Best point "
-     << (in.result.best.feasible ? "feasible" : "**infeasible**") << ", objective "
-     << Sig(in.result.best.value.objective, 6) << " over " << in.scenarios.size() << " scenario(s).\n\n";
-  md << WarningsMarkdown(in.warnings);
+  md << "# " << study.value("name", "") << ": tuning\n\n";
+  if (!study.value("description", "").empty()) md << study.value("description", "") << "\n\n";
+  md << "NLopt `" << summary.value("algorithm", "") << "`, " << summary.value("evaluations", 0L)
+     << " evaluations over " << summary.value("starts_requested", 0L) << " start(s) in "
+     << Sig(JsonNumber(summary, "search_time_s"), 3) << " s ("
+     << (summary.value("native_constraints", false) ? "native constraints" : "constraints as a penalty") << ")"
+     << (summary.value("interrupted", false) ? ", **interrupted**: best so far" : "") << ". Best point "
+     << (best.value("feasible", false) ? "feasible" : "**infeasible**") << ", objective "
+     << Sig(JsonNumber(best, "objective"), 6) << " over " << summary["scenarios"].size() << " scenario(s).\n\n";
+  md << WarningsMarkdown(summary["warnings"]);
   MarkdownTable vars({"variable", "initial", "lower", "upper", "tuned"});
-  for (std::size_t i = 0; i < in.spec.variables.size(); ++i) {
-    const SearchVariable& v = in.spec.variables[i];
-    vars.Row({"`" + v.name + "`", Sig(v.initial, 6), Sig(v.lower), Sig(v.upper), Sig(in.result.best_x[i], 6)});
-  }
+  for (const json& v : summary["variables"])
+    vars.Row({"`" + v.value("path", "") + "`", Sig(JsonNumber(v, "initial"), 6), Sig(JsonNumber(v, "lower")),
+              Sig(JsonNumber(v, "upper")), Sig(JsonNumber(v, "tuned"), 6)});
   md << vars.Render() << "\n";
-  if (in.scenarios_given) {
-    md << ScenarioSections(in);
-    md << "## On the study's own road\n\nRoad " << in.study_road
+  const std::string road = summary.value("study_road", "");
+  if (summary.value("scenarios_given", false)) {
+    md << ScenarioSections(summary);
+    md << "## On the study's own road\n\nRoad " << road
        << " as the study file gives it, without any scenario's overrides (`tuned.toml`, `initial/`, `tuned/`):\n\n"
-       << MetricsTable(in.initial, in.tuned) << "\n";
+       << MetricsTable(summary["initial_metrics"], summary["tuned_metrics"]) << "\n";
   } else {
-    md << "On the study's own road (" << in.study_road << "), the only scenario:\n\n"
-       << MetricsTable(in.initial, in.tuned) << "\n";
-    for (const auto& c : summary["constraints"])
-      md << "Constraint `" << c["metric"].get<std::string>() << " <= " << Sig(c["max"].get<double>())
-         << "`: tuned value " << Sig(c["tuned_value"].get<double>(), 6) << ".\n";
+    md << "On the study's own road (" << road << "), the only scenario:\n\n"
+       << MetricsTable(summary["initial_metrics"], summary["tuned_metrics"]) << "\n";
+    for (const json& c : summary["constraints"])
+      md << "Constraint `" << c.value("metric", "") << " <= " << Sig(JsonNumber(c, "max"))
+         << "`: tuned value " << Sig(JsonNumber(c, "tuned_value"), 6) << ".\n";
   }
   md << "\nRun `afcis simulate tuned.toml` to reproduce the metrics on the study's own road. The tuned "
         "controller (gains, shaper impulses, residual vibration and 5 % insensitivity band): "

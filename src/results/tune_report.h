@@ -63,7 +63,8 @@ nlohmann::json TuneHistoryColumnsJson(const TuneSpec& spec);
 std::string ScenarioDir(const std::string& name);
 
 nlohmann::json TuneSummaryJson(const TuneReportInputs& in);
-std::string TuneReportMarkdown(const Study& study, const TuneReportInputs& in,
-                               const nlohmann::json& summary);
+// report.md from the run's whole summary.json alone (TuneSummaryJson plus the
+// fields every run adds: configuration), so `afcis report` rebuilds it.
+std::string TuneReportMarkdown(const nlohmann::json& summary);
 
 }  // namespace afcis
