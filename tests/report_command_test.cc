@@ -110,6 +110,18 @@ TEST(ReportCommand, RebuildsReportMdOfEveryKindFromTheRunsOwnSummary) {
 
 TEST(ReportCommand, RefusesAFolderThatIsNotARunFolder) {
   const fs::path dir = FreshDir("report_refuse");
+  // A run folder whose summary.json links to a run's summary elsewhere: the
+  // report would be built from a file outside RUN_DIR.
+  std::ofstream(dir / "s.toml") << "[study]\nname = \"linked\"\n[simulation]\nduration = 0.5\n";
+  ASSERT_EQ(Afcis("run " + (dir / "s.toml").string() + " --quiet --out " + (dir / "real").string() +
+                  " --results " + (dir / "r").string()).status, 0);
+  fs::create_directories(dir / "linked");
+  fs::copy_file(dir / "real" / "study.toml", dir / "linked" / "study.toml");
+  fs::create_symlink(dir / "real" / "summary.json", dir / "linked" / "summary.json");
+  const cli_test::CliRun linked = Afcis("report " + (dir / "linked").string());
+  EXPECT_EQ(linked.status, 2) << linked.output;
+  EXPECT_NE(linked.output.find("not links to files elsewhere"), std::string::npos) << linked.output;
+  EXPECT_FALSE(fs::exists(dir / "linked" / "report.md"));
   std::ofstream(dir / "evil.gp") << "system('touch " + (dir / "PWNED").string() + "')\n";
   for (const std::string& target : {dir.string(), std::string("/"), (dir / "missing").string()}) {
     const cli_test::CliRun r = Afcis("report " + target);

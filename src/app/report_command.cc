@@ -15,18 +15,29 @@ namespace afcis {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+// A regular file of RUN_DIR itself: not a link to a file elsewhere.
+bool OwnFile(const fs::path& run_dir, const char* name) {
+  std::error_code ec;
+  const fs::path file = fs::canonical(run_dir / name, ec);
+  return !ec && fs::is_regular_file(file) && file.parent_path() == fs::canonical(run_dir, ec) && !ec;
+}
+
+}  // namespace
+
 int RunReport(const fs::path& run_dir, bool quiet) {
   const fs::path summary_file = run_dir / "summary.json";
   nlohmann::json summary;
-  if (fs::is_regular_file(summary_file)) {
+  if (OwnFile(run_dir, "summary.json")) {
     std::ifstream in(summary_file);
     summary = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
   }
   if (!summary.is_object() || !summary.contains("kind") || !summary.contains("plot_scripts") ||
-      !summary.contains("configuration") || !fs::is_regular_file(run_dir / "study.toml"))
+      !summary.contains("configuration") || !OwnFile(run_dir, "study.toml"))
     throw StudyError(run_dir.string() +
                      ": not a run folder (a run folder holds the summary.json and study.toml "
-                     "that `afcis run` wrote)");
+                     "that `afcis run` wrote, as files of that folder, not links to files elsewhere)");
   const std::optional<std::string> md = ReportMarkdownOf(summary, run_dir);
   if (md) WriteFileAtomically(run_dir / "report.md", *md);
   int drawn = 0, failed = 0;
