@@ -98,7 +98,11 @@ nlohmann::json RunFit(const Study& study, const RunContext& ctx) {
   nlohmann::json summary = FitSummaryJson(study, spec, problem.start, result, warnings, plotted);
   summary["wall_time_s"] =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  WriteFileAtomically(ctx.run_dir / "summary.json", summary.dump(2) + "\n");
+  // A fit folder is complete without `afcis run` (which rewrites both with the
+  // common keys added; the report reads only the fit's own).
+  const std::string summary_text = summary.dump(2) + "\n";
+  WriteFileAtomically(ctx.run_dir / "summary.json", summary_text);
+  WriteFileAtomically(ctx.run_dir / "report.md", FitReportMarkdown(nlohmann::json::parse(summary_text)));
   if (!ctx.quiet) LogResult(result, warnings);
   return summary;
 }
