@@ -150,6 +150,8 @@ std::vector<BadInput> Catalogue() {
       {"fit trace with a NaN cell", kFitHead, {{"t.csv", kTraceHeader + TraceRow("0", "0") + TraceRow("0.001", "nan") + TraceRow("0.002", "0")}}, "", {"t.csv:3", "NaN"}},
       {"fit trace missing", kFitHead, {}, "", {"t.csv"}},
       {"compare baseline unknown", "[study]\nname = \"hostile\"\nkind = \"compare\"\n[compare]\nbaseline = \"AFCIS\"\n" + kAfcVariant, {}, "", {"study.toml:5", "compare.baseline", "\"passive\" or the name"}},
+      {"section another kind reads", kSweep + "[[sweep.variables]]\npath = \"controller.kp\"\nlower = 1.0\nupper = 5.0\n[tune]\nmax_evals = 30\n", {}, "", {"study.toml:11", "tune.max_evals = 30", "[tune] is not read by a kind = \"sweep\" study"}},
+      {"set into a section the kind ignores", kHead, {}, "--set tune.max_evals=30", {"--set tune.max_evals=30", "[tune] is not read by a kind = \"simulate\" study"}},
       {"sweep over scenarios", kSweep + "[[sweep.variables]]\npath = \"controller.kp\"\nlower = 1.0\nupper = 5.0\n[objective]\n" + kScenario, {}, "", {"objective.scenarios", "tune and pareto"}},
       {"scenario with an unknown key", kTune + "[[tune.variables]]\npath = \"controller.kp\"\nlower = 1.0\nupper = 5.0\n[[objective.scenarios]]\nname = \"x\"\n\"road.heigth\" = 0.1\n", {}, "", {"road.heigth"}},
       {"sweep too large for memory", "[study]\nname = \"hostile\"\nkind = \"sweep\"\n[sweep]\nmethod = \"random\"\nsamples = 100000000\n[[sweep.variables]]\npath = \"controller.kp\"\nlower = 1.0\nupper = 5.0\n", {}, "--max-memory 1GiB", {"memory", "--max-memory", "1 GiB"}},

@@ -5,6 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string_view>
+#include <utility>
+#include <vector>
 
 #include "base/number_text.h"
 #include "sim/trace.h"
@@ -13,6 +16,7 @@
 #include "study/frequency_spec.h"
 #include "study/pareto_spec.h"
 #include "study/study_error.h"
+#include "study/study_kind_name.h"
 #include "study/sweep_spec.h"
 #include "study/tune_spec.h"
 #include "tuners/frequency_response.h"
@@ -61,6 +65,49 @@ RunEstimate FrequencyEstimate(const FrequencySpec& spec, const SimulationConfig&
   e.steps += variants * (spec.settle + config.simulation.duration) * rate * substeps;
   e.bytes = variants * spec.count * 1024.0;  // the responses per frequency
   return e;
+}
+
+// The sections of kDeferredSections each kind reads. Any other is refused: the
+// run would ignore it without a word (a [tune] budget in a sweep study,
+// `--set tune.max_evals=30` on a fit).
+std::vector<std::string_view> SectionsReadBy(StudyKind kind) {
+  switch (kind) {
+    case StudyKind::kSimulate: return {};
+    case StudyKind::kCompare: return {"variants", "compare", "constraints", "reproduction"};
+    case StudyKind::kTune: return {"objective", "constraints", "tune"};
+    case StudyKind::kSweep: return {"sweep", "objective", "constraints"};
+    case StudyKind::kFit: return {"fit"};
+    case StudyKind::kFrequency: return {"frequency", "variants"};
+    case StudyKind::kPareto: return {"pareto", "tune", "objective", "constraints"};
+  }
+  return {};
+}
+
+// The first value under `node` (a section, a table of an array): where the
+// section was written, or the --set that made it.
+std::pair<const toml::node*, std::string> FirstValue(const toml::node& node, std::string path) {
+  if (const toml::table* t = node.as_table(); t && !t->empty())
+    return FirstValue(t->begin()->second, path + "." + std::string(t->begin()->first.str()));
+  if (const toml::array* a = node.as_array(); a && !a->empty() && (a->front().is_table() || a->front().is_array()))
+    return FirstValue(a->front(), path + ".0");
+  return {&node, path};
+}
+
+void CheckSectionsRead(const Study& study) {
+  const std::vector<std::string_view> read = SectionsReadBy(study.meta.kind);
+  for (const auto& [key, node] : study.document) {
+    const std::string_view name = key.str();
+    if (std::find(kDeferredSections.begin(), kDeferredSections.end(), name) == kDeferredSections.end() ||
+        std::find(read.begin(), read.end(), name) != read.end())
+      continue;
+    std::string list;
+    for (std::string_view r : read) list += (list.empty() ? "" : ", ") + ("[" + std::string(r) + "]");
+    const auto [value, path] = FirstValue(node, std::string(name));
+    throw StudyError(NodeSubject(*value, path, study.source.string()) + ": [" + std::string(name) +
+                     "] is not read by a kind = \"" + std::string(StudyKindName(study.meta.kind)) + "\" study (" +
+                     (list.empty() ? std::string("it reads none of the other kinds' sections") : "it reads " + list) +
+                     "): remove it, or set study.kind to the kind it is for");
+  }
 }
 
 // Whole counts in full up to 10^12 ("50000"), beyond that as 1.23e+15.
@@ -142,6 +189,7 @@ std::uint64_t DefaultMemoryLimit() {
 
 void CheckStudyBeforeRun(const Study& study, int jobs, std::uint64_t memory_limit) {
   const std::string file = study.source.string();
+  CheckSectionsRead(study);
   // EstimateRun reads (and so checks) every section of the kind.
   const RunEstimate e = EstimateRun(study, jobs);
   if (study.meta.kind == StudyKind::kFit) LoadFitTraces(study, ReadFitSpec(study));

@@ -1,16 +1,17 @@
 // Every check `afcis run` makes before it writes anything, in one place so that
 // `afcis validate` refuses exactly what `run` refuses, with the same message
-// (exit 2): the kind's own sections (tune/sweep variables, scenarios, variants,
-// [compare] baseline, [frequency], [pareto]), a fit's trace files, and the
-// run's size against the memory limit.
+// (exit 2): no section another kind reads (it would be ignored), the kind's own
+// sections (tune/sweep variables, scenarios, variants, [compare] baseline,
+// [frequency], [pareto]), a fit's trace files, and the run's size against the
+// memory limit.
 //
 // Size of a run, estimated before it starts (an upper bound, not a forecast):
 //   trace bytes   = samples x 14 columns x 8 B
 //   memory        = traces held at once x trace bytes + sweep points x (64 B + 8 B x
 //                   (variables + metrics + 2))   (design coordinates and result rows)
 //   integrator steps = simulations x controller periods x substeps (RK4; CVODE adapts)
-// Traces held at once: compare and frequency keep every variant's; tune, sweep and
-// pareto one per worker thread and scenario.
+// Traces held at once: compare keeps every variant's; tune, sweep and pareto one
+// per worker thread and scenario; frequency none (its simulations stream).
 #pragma once
 
 #include <cstdint>
