@@ -6,6 +6,7 @@
 #include "results/fit_report.h"
 #include "results/frequency_report.h"
 #include "results/pareto_report.h"
+#include "results/report_table.h"
 #include "results/summary_json.h"
 #include "results/sweep_report.h"
 #include "results/tune_report.h"
@@ -18,7 +19,7 @@ using json = nlohmann::json;
 std::string Title(const json& summary) {
   const json& study = summary["configuration"]["study"];
   std::string md = "# " + study.value("name", "") + "\n\n";
-  if (!study.value("description", "").empty()) md += study.value("description", "") + "\n\n";
+  if (!study.value("description", "").empty()) md += MarkdownText(study.value("description", "")) + "\n\n";
   return md;
 }
 

@@ -10,6 +10,7 @@
 #include "results/report_table.h"
 #include "results/summary_json.h"
 #include "study/study_keys.h"
+#include "study/toml_text.h"
 
 namespace afcis {
 namespace {
@@ -101,14 +102,15 @@ std::string FittedActuatorToml(const Study& study, const FitSpec& spec,
                                const HydraulicFitResult& result) {
   std::ostringstream out;
   std::vector<std::string> traces;
-  for (const FitTraceSource& t : spec.traces) traces.push_back(t.label);
+  for (const FitTraceSource& t : spec.traces) traces.push_back(TomlCommentText(t.label));
   out << "# Hydraulic parameters fitted by afcis (" << FitModeName(spec.mode) << " mode) for study "
-      << study.meta.name << " (" << study.source.string() << ")\n"
+      << study.meta.name << " (" << TomlCommentText(study.source.string()) << ")\n"
       << "# to " << Join(traces) << "; RMS residual " << Sig(100 * result.rms_fit, 3)
       << " % of the signal RMS; Ceres: " << result.termination << ", " << result.iterations
       << " iterations.\n"
-      << "# Copy the [actuator] section into a study (it overrides the vehicle.preset values),\n"
-      << "# or load this file as a study: it parses on its own.\n\n[actuator]\n";
+      << "# Copy the [actuator] section into your study (it overrides the vehicle.preset values).\n"
+      << "# This file also parses as a study on its own, but then its car is the default preset's,\n"
+      << "# not the one the traces were made with.\n\n[actuator]\n";
   const ActuatorParams<double>& a = result.fitted;
   auto line = [&](const std::string& key, double value, const std::string& note) {
     const KeySpec* k = FindKey("actuator." + key);
@@ -141,7 +143,7 @@ std::string FitReportMarkdown(const nlohmann::json& summary) {
   const std::string mode = summary.value("mode", "");
   std::ostringstream md;
   md << "# Fit: " << study.value("name", "") << "\n\n";
-  if (!study.value("description", "").empty()) md << study.value("description", "") << "\n\n";
+  if (!study.value("description", "").empty()) md << MarkdownText(study.value("description", "")) << "\n\n";
   md << "Mode **" << mode << "**"
      << (mode == "actuator" ? " (pressure and spool equations driven by the measured current and piston velocity)"
                             : " (the closed loop re-simulated with RK4 from each trace's study)")
@@ -181,7 +183,7 @@ std::string FitReportMarkdown(const nlohmann::json& summary) {
     for (const json& t : rms[key]) {
       const bool diverged = t.value("diverged", false);
       for (const auto& [signal, f] : t["signals"].items())
-        res.Row({set, t.value("path", ""), signal, diverged ? "diverged" : Sig(JsonNumber(f, "rms_error"), 4),
+        res.Row({set, MarkdownText(t.value("path", "")), signal, diverged ? "diverged" : Sig(JsonNumber(f, "rms_error"), 4),
                  Sig(JsonNumber(f, "rms_measured"), 4), diverged ? "-" : Sig(100 * JsonNumber(f, "relative"), 3)});
     }
   md << "RMS residuals (pooled relative: fit " << Sig(100 * JsonNumber(rms, "fit"), 3) << " %"

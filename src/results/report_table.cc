@@ -12,6 +12,21 @@ std::string Sig(double value, int digits) {
   return buf;
 }
 
+std::string MarkdownText(std::string_view text) {
+  std::string out;
+  bool line_start = true;
+  for (const char c : text) {
+    if (c == '\r') continue;
+    const bool structural = std::string_view("\\`<>[]|").find(c) != std::string_view::npos;
+    const bool leading = line_start && std::string_view("#=-+*>").find(c) != std::string_view::npos;
+    if (structural || leading) out += '\\';
+    out += c;
+    if (c == '\n') line_start = true;
+    else if (c != ' ' && c != '\t') line_start = false;
+  }
+  return out;
+}
+
 MarkdownTable::MarkdownTable(std::vector<std::string> header) : header_(std::move(header)) {}
 
 void MarkdownTable::Row(std::vector<std::string> cells) { rows_.push_back(std::move(cells)); }
@@ -19,7 +34,11 @@ void MarkdownTable::Row(std::vector<std::string> cells) { rows_.push_back(std::m
 std::string MarkdownTable::Render() const {
   auto line = [](const std::vector<std::string>& cells) {
     std::string out = "|";
-    for (const std::string& c : cells) out += " " + c + " |";
+    for (std::string c : cells) {
+      for (char& ch : c)
+        if (ch == '\n' || ch == '\r') ch = ' ';
+      out += " " + c + " |";
+    }
     return out + "\n";
   };
   std::string out = line(header_) + "|";

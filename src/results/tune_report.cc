@@ -238,7 +238,7 @@ std::string TuneReportMarkdown(const json& summary) {
   const json& best = summary["best"];
   std::ostringstream md;
   md << "# " << study.value("name", "") << ": tuning\n\n";
-  if (!study.value("description", "").empty()) md << study.value("description", "") << "\n\n";
+  if (!study.value("description", "").empty()) md << MarkdownText(study.value("description", "")) << "\n\n";
   md << "NLopt `" << summary.value("algorithm", "") << "`, " << summary.value("evaluations", 0L)
      << " evaluations over " << summary.value("starts_requested", 0L) << " start(s) in "
      << Sig(JsonNumber(summary, "search_time_s"), 3) << " s ("

@@ -30,9 +30,9 @@ void MakeRoadPathsAbsolute(toml::node& node, const std::filesystem::path& base_d
 
 std::string ResolvedStudyToml(const Study& study) {
   std::ostringstream out;
-  out << "# Resolved study (from " << study.source.string()
+  out << "# Resolved study (from " << TomlCommentText(study.source.string())
       << "): every key with its value, defaults included.\n";
-  for (const std::string& note : study.notes) out << "# " << note << "\n";
+  for (const std::string& note : study.notes) out << "# " << TomlCommentText(note) << "\n";
   KeyView view{&study.meta, &study.config, &study.psd, 0};
 
   auto write_key = [&](const KeySpec& spec) {

@@ -44,6 +44,11 @@ std::string TomlQuote(std::string_view text) {
   return out + "\"";
 }
 
+std::string TomlCommentText(std::string_view text) {
+  const std::string quoted = TomlQuote(text);
+  return quoted.substr(1, quoted.size() - 2);
+}
+
 std::string TomlReal(double value) {
   std::string text = FormatNumber(value);
   if (text.find_first_of(".en") == std::string::npos) text += ".0";

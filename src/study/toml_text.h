@@ -9,6 +9,9 @@
 namespace afcis {
 
 std::string TomlQuote(std::string_view text);
+// `text` for a "# ..." comment: TomlQuote's escapes without the quotes, so a
+// line end in a path or a note cannot end the comment and start TOML.
+std::string TomlCommentText(std::string_view text);
 std::string TomlReal(double value);
 
 }  // namespace afcis
