@@ -74,7 +74,8 @@ TEST(CrashSafety, TwentyKillsLoseAndDuplicateNothing) {
   }
   EXPECT_EQ(kills, 20);
 
-  ASSERT_EQ(Afcis("run " + sweep + " --jobs 2 --resume --results " + results), 0);
+  // The last resume cuts the rest into other work units: no point changes.
+  ASSERT_EQ(Afcis("run " + sweep + " --jobs 2 --resume --set sweep.chunk=32 --results " + results), 0);
   ASSERT_EQ(Afcis("run " + sweep + " --jobs 2 --results " + (dir / "ref").string() + " --out " +
                   (dir / "ref_run").string()), 0);
   Catalog catalog(dir / "results/catalog.sqlite");

@@ -156,7 +156,30 @@ TEST_F(RunFolder, DiffShowsTheKeysAndMetricsThatDiffer) {
   EXPECT_NE(r.output.find("30000"), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find("controller.kd"), std::string::npos) << r.output;  // the same in both
   EXPECT_NE(r.output.find("metrics.rms_body_acc"), std::string::npos) << r.output;
+  // A level in dB: its change is B - A dB, no per cent.
+  const std::size_t psd = r.output.find("metrics.mode_psd_db");
+  ASSERT_NE(psd, std::string::npos) << r.output;
+  const std::string psd_line = r.output.substr(psd, r.output.find('\n', psd) - psd);
+  EXPECT_NE(psd_line.find(" dB "), std::string::npos) << psd_line;
+  EXPECT_EQ(psd_line.find('%'), std::string::npos) << psd_line;
   EXPECT_EQ(Afcis("diff " + (dir_ / "soft").string() + " " + dir_.string()).status, 2);
+}
+
+TEST_F(RunFolder, DiffOfTwoTuneRunsShowsTheirTunedMetricsAndBestObjective) {
+  const fs::path tune = dir_ / "tune.toml";
+  std::ofstream(tune) << "[study]\nname = \"dt\"\nkind = \"tune\"\n[simulation]\nduration = 1.0\n"
+                         "[objective]\nweights = { rms_body_acc = 1.0 }\n[tune]\nalgorithm = \"LN_COBYLA\"\n"
+                         "max_evals = 6\n[[tune.variables]]\npath = \"controller.kp\"\nlower = 5000.0\nupper = 40000.0\n";
+  for (const char* run : {"t1", "t2"}) {
+    const auto r = Afcis("run -q " + tune.string() + " --results " + (dir_ / "results").string() + " --out " +
+                         (dir_ / run).string() + (std::string(run) == "t2" ? " --set tune.max_evals=3" : ""));
+    ASSERT_EQ(r.status, 0) << r.output;
+  }
+  const auto r = Afcis("diff " + (dir_ / "t1").string() + " " + (dir_ / "t2").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("tuned_metrics.rms_body_acc"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("best.objective"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("no metric both runs report"), std::string::npos) << r.output;
 }
 
 }  // namespace

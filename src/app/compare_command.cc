@@ -180,6 +180,9 @@ nlohmann::json RunCompare(const Study& study, const RunContext& ctx, Catalog& ca
   nlohmann::json summary{{"kind", "compare"},
                          {"baseline", variants[baseline].name},
                          {"first_mode_hz", mode_hz},
+                         {"psd_resolution_hz", study.config.controller.rate /
+                                                   static_cast<double>(std::min<long>(study.config.SampleCount() + 1,
+                                                                                      study.psd.max_segment))},
                          {"psd_signal", column},
                          {"variants", list},
                          {"constraints", constraint_list},

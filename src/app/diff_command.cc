@@ -4,11 +4,14 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <string>
+#include <string_view>
 
 #include <nlohmann/json.hpp>
 
 #include "base/number_text.h"
+#include "objectives/metrics.h"
 #include "results/run_folder.h"
 #include "study/study_error.h"
 
@@ -47,8 +50,16 @@ std::string Text(const nlohmann::json& j) {
   return j.dump();
 }
 
-bool IsMetric(const std::string& path) {
-  return path.starts_with("metrics.") || path.find(".metrics.") != std::string::npos;
+// A metric of docs/model.md section 7 anywhere in a summary (metrics.*,
+// tuned_metrics.*, scenarios[step].tuned.*, variants[AFC].metrics.*), or the
+// best objective: its unit, else nullopt.
+std::optional<std::string_view> MetricUnit(const std::string& path) {
+  if (path.starts_with("configuration.")) return std::nullopt;
+  if (path == "best.objective") return "-";
+  const std::string last = path.substr(path.rfind('.') + 1);
+  for (const MetricInfo& m : kMetricTable)
+    if (m.name == last) return m.unit;
+  return std::nullopt;
 }
 
 }  // namespace
@@ -77,17 +88,24 @@ int RunDiff(const fs::path& a, const fs::path& b) {
   Flat ma, mb;
   Flatten(sa, "", ma);
   Flatten(sb, "", mb);
-  std::printf("\nmetrics:\n  %-52s %14s %14s %14s %9s\n", "metric", "A", "B", "B - A", "change");
+  std::printf("\nmetrics:\n  %-52s %-20s %14s %14s %14s %9s\n", "metric", "unit", "A", "B", "B - A", "change");
+  int metrics = 0;
   for (const auto& [key, x] : ma) {
     const auto y = mb.find(key);
-    if (!IsMetric(key) || key.starts_with("configuration.") || y == mb.end() || !x.is_number() ||
-        !y->second.is_number())
-      continue;
+    const std::optional<std::string_view> unit = MetricUnit(key);
+    if (!unit || y == mb.end() || !x.is_number() || !y->second.is_number()) continue;
     const double va = x.get<double>(), vb = y->second.get<double>();
-    const std::string change = va != 0 && std::isfinite(va) ? SignificantText(100 * (vb - va) / std::fabs(va), 3) + " %" : "-";
-    std::printf("  %-52s %14s %14s %14s %9s\n", key.c_str(), SignificantText(va, 6).c_str(),
-                SignificantText(vb, 6).c_str(), SignificantText(vb - va, 4).c_str(), change.c_str());
+    // A level in dB changes by B - A dB; a per-cent change of it means nothing.
+    const bool level = key.ends_with("_db");
+    const std::string change = !level && va != 0 && std::isfinite(va)
+                                   ? SignificantText(100 * (vb - va) / std::fabs(va), 3) + " %"
+                                   : "-";
+    std::printf("  %-52s %-20s %14s %14s %14s %9s\n", key.c_str(), std::string(*unit).c_str(),
+                SignificantText(va, 6).c_str(), SignificantText(vb, 6).c_str(),
+                SignificantText(vb - va, 4).c_str(), change.c_str());
+    ++metrics;
   }
+  if (metrics == 0) std::printf("  (no metric both runs report)\n");
   return 0;
 }
 

@@ -7,6 +7,7 @@
 #include "results/frequency_report.h"
 #include "results/pareto_report.h"
 #include "results/report_table.h"
+#include "results/run_warnings.h"
 #include "results/summary_json.h"
 #include "results/sweep_report.h"
 #include "results/tune_report.h"
@@ -31,7 +32,8 @@ std::string SimulateReportMarkdown(const json& summary) {
     md += "**Diverged** at t = " + SignificantText(JsonNumber(outcome, "divergence_time_s"), 6) + " s (" +
           outcome.value("reason", "") + "): the simulation stopped there; the metrics in `summary.json` are over the " +
           std::to_string(outcome.value("rows", 0L)) + " samples before it, not a result of the whole run.\n\n";
-  return md + "One simulation: see `summary.json` for every metric.\n\n![four signals](signals.png)\n";
+  return md + WarningsMarkdown(summary["warnings"]) +
+         "One simulation: see `summary.json` for every metric.\n\n![four signals](signals.png)\n";
 }
 
 // A CSV road anywhere in the study (its own or a variant's) is a file outside RUN_DIR.

@@ -45,11 +45,10 @@ nlohmann::json SimulateKind(const Study& study, const RunContext& ctx, Catalog& 
   const SimulateResult r = RunSimulate(study, ctx.run_dir);
   catalog.AddEvaluations(run, {{0, 0, "{}", r.metrics.rms_body_acc, !r.outcome.diverged,
                                 r.outcome.diverged, MetricsJson(r.metrics).dump()}});
-  return {{"kind", "simulate"},
-          {"diverged", r.outcome.diverged},
-          {"outcome", OutcomeJson(r.outcome)},
-          {"metrics", MetricsJson(r.metrics)},
-          {"metric_units", MetricUnitsJson()}};
+  // The simulate summary (metrics, comfort, controller, warnings); RunStudy adds the common keys.
+  nlohmann::json summary = r.summary;
+  summary["diverged"] = r.outcome.diverged;
+  return summary;
 }
 
 }  // namespace
@@ -78,7 +77,12 @@ fs::path RunDirOf(const fs::path& results_root, const std::string& stored) {
   return (results_root / stored).lexically_normal();  // an absolute `stored` stays as it is
 }
 
-std::string StudyHash(const Study& study) { return Fnv1a64Hex(ConfigurationJson(study).dump()); }
+std::string StudyHash(const Study& study) {
+  nlohmann::json configuration = ConfigurationJson(study);
+  // How a sweep is cut into work units changes no point: a resume may use another.
+  if (configuration.contains("sweep")) configuration["sweep"].erase("chunk");
+  return Fnv1a64Hex(configuration.dump());
+}
 
 
 RunSummary RunStudy(const Study& study, const RunOptions& options,

@@ -38,7 +38,8 @@ struct RunSummary {
 std::string RunDirInCatalog(const std::filesystem::path& results_root, const std::filesystem::path& dir);
 std::filesystem::path RunDirOf(const std::filesystem::path& results_root, const std::string& stored);
 
-// FNV-1a 64 of the resolved configuration (canonical JSON), as 16 hex digits.
+// FNV-1a 64 of the resolved configuration (canonical JSON) without sweep.chunk
+// (work units change no point), as 16 hex digits.
 std::string StudyHash(const Study& study);
 
 // Throws StudyError for bad input found while running, std::exception on failure

@@ -67,6 +67,7 @@ SimulateResult RunSimulate(const Study& study, const std::filesystem::path& out_
   PlotPaperSignals(out_dir, "signals", study.meta.name, {{study.meta.name, "traces.csv"}});
   summary["plot_scripts"] = PlotManifest(out_dir);
   WriteFileAtomically(out_dir / "summary.json", summary.dump(2) + "\n");
+  result.summary = std::move(summary);
   return result;
 }
 

@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <filesystem>
 
+#include <nlohmann/json.hpp>
+
 #include "study/study_file.h"
 #include "objectives/metrics.h"
 #include "sim/simulator.h"
@@ -16,6 +18,7 @@ struct SimulateResult {
   Metrics metrics;
   SimulationOutcome outcome;
   double wall_time_s = 0;
+  nlohmann::json summary;  // DIR/summary.json as written
 };
 
 // Synthetic measurement noise on the written trace (reference data for fits);

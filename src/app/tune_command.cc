@@ -163,6 +163,7 @@ nlohmann::json RunTune(const Study& study, const RunContext& ctx, Catalog& catal
   WriteFileAtomically(dir / "tuned" / "controller.json", controller_tuned.dump(2) + "\n");
 
   TuneReportInputs report{spec, result, objective, search_time, diverged, initial_run.metrics, tuned_run.metrics};
+  report.restored = recall.Total();
   report.study_road = RoadTypeName(study.config.road.type);
   report.scenarios_given = static_cast<bool>(study.document.at_path("objective.scenarios"));
   report.scenarios = SimulateScenarios(spec, result.best_x, x_initial, dir);

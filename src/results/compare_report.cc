@@ -22,7 +22,9 @@ std::string CompareReportMarkdown(const json& summary) {
   md << "Variants on the same road (" << config["road"].value("type", "")
      << "), baseline for the PSD reduction: **" << baseline << "**. PSD of `" << summary.value("psd_signal", "")
      << "`, peak in " << Sig(JsonNumber(band, "psd_band_low")) << "-" << Sig(JsonNumber(band, "psd_band_high"))
-     << " Hz (first mode of the passive car at " << Sig(JsonNumber(summary, "first_mode_hz"), 3) << " Hz).\n\n";
+     << " Hz (the passive car's PSD peaks there at " << Sig(JsonNumber(summary, "first_mode_hz"), 3)
+     << " Hz, its first mode to the Welch resolution of " << Sig(JsonNumber(summary, "psd_resolution_hz"), 3)
+     << " Hz; a peak at a band edge is the edge, not a mode).\n\n";
   MarkdownTable t({"variant", "RMS acc (m/s^2)", "peak acc (m/s^2)", "ISO 2631 Wk RMS (m/s^2)",
                    "comfort", "max susp defl (m)", "RMS tyre defl (m)", "settling (s)",
                    "PSD at mode (dB)", "reduction vs " + baseline + " (dB)"});

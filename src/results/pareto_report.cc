@@ -192,7 +192,7 @@ std::string ParetoReportMarkdown(const json& summary) {
   md << ". Method `" << method << "`"
      << (method == "epsilon" ? " (NLopt `" + summary.value("algorithm", "") + "` per subproblem)" : "") << ": "
      << summary.value("evaluations", 0L) << " evaluations in " << summary.value("units", 0L) << " work units ("
-     << Sig(JsonNumber(summary, "search_time_s"), 3) << " s of search in this run)"
+     << Sig(JsonNumber(summary, "search_time_s"), 3) << " s of search in this invocation)"
      << (summary.value("interrupted", false) ? "; **interrupted**: `afcis run STUDY --resume` finishes it" : "")
      << ".\n\nThe front: " << summary.value("front_size", 0L)
      << " non-dominated feasible evaluations (`front.csv`). Hypervolume " << Sig(JsonNumber(summary, "hypervolume"), 6)

@@ -54,7 +54,7 @@ std::string SweepReportMarkdown(const json& summary) {
   md << "# " << study.value("name", "") << ": sweep\n\n" << MarkdownText(study.value("description", "")) << "\n\n"
      << summary.value("method", "") << " design, " << summary.value("points", 0L) << " points ("
      << summary.value("points_stored", 0L) << " stored, " << summary.value("points_this_run", 0L)
-     << " computed by this run in " << Sig(JsonNumber(summary, "sweep_time_s"), 3) << " s, "
+     << " computed by this invocation in " << Sig(JsonNumber(summary, "sweep_time_s"), 3) << " s, "
      << summary.value("diverged_points", 0L) << " diverged)"
      << (complete ? "" : "; **incomplete**: `afcis run STUDY --resume` finishes it") << ". Ranked by `" << ranked
      << "` (lower is better). " << summary.value("road", "") << "\n\n";

@@ -204,6 +204,7 @@ json TuneSummaryJson(const TuneReportInputs& in) {
       {"interrupted", in.result.interrupted},
       {"evaluations", static_cast<long>(in.result.history.size())},
       {"starts_requested", in.spec.search.starts},
+      {"evaluations_restored", in.restored},
       {"variables", VariablesJson(in)},
       {"aggregate", in.spec.objective.aggregate == Aggregate::kMax ? "max" : "mean"},
       {"scenarios_given", in.scenarios_given},
@@ -239,10 +240,12 @@ std::string TuneReportMarkdown(const json& summary) {
   std::ostringstream md;
   md << "# " << study.value("name", "") << ": tuning\n\n";
   if (!study.value("description", "").empty()) md << MarkdownText(study.value("description", "")) << "\n\n";
+  const long restored = summary.value("evaluations_restored", 0L);
   md << "NLopt `" << summary.value("algorithm", "") << "`, " << summary.value("evaluations", 0L)
-     << " evaluations over " << summary.value("starts_requested", 0L) << " start(s) in "
-     << Sig(JsonNumber(summary, "search_time_s"), 3) << " s ("
-     << (summary.value("native_constraints", false) ? "native constraints" : "constraints as a penalty") << ")"
+     << " evaluations over " << summary.value("starts_requested", 0L) << " start(s) ("
+     << (restored > 0 ? std::to_string(restored) + " of them restored from the catalogue by --resume; " : "")
+     << "search time of this invocation " << Sig(JsonNumber(summary, "search_time_s"), 3) << " s, ";
+  md << (summary.value("native_constraints", false) ? "native constraints" : "constraints as a penalty") << ")"
      << (summary.value("interrupted", false) ? ", **interrupted**: best so far" : "") << ". Best point "
      << (best.value("feasible", false) ? "feasible" : "**infeasible**") << ", objective "
      << Sig(JsonNumber(best, "objective"), 6) << " over " << summary["scenarios"].size() << " scenario(s).\n\n";

@@ -42,6 +42,7 @@ struct TuneReportInputs {
   std::vector<RunWarning> warnings;
   nlohmann::json controller_initial;  // ControllerJson
   nlohmann::json controller_tuned;
+  long restored = 0;  // evaluations a --resume took from the catalogue (not simulated again)
 };
 
 // {path: value} of the tuning variables at x.
