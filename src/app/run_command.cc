@@ -168,7 +168,12 @@ RunSummary RunStudy(const Study& study, const RunOptions& options,
     // Stopped before there was anything to keep: the run folder says so.
     result = {{"kind", StudyKindName(study.meta.kind)}, {"interrupted", e.what()}};
   } catch (...) {
-    catalog.FinishRun(run, "failed");
+    // On a full disk marking the row may fail too: the first error is the one to
+    // tell (the row stays "running", which --resume continues like "failed").
+    try {
+      catalog.FinishRun(run, "failed");
+    } catch (const std::runtime_error&) {
+    }
     ReleaseRunLock(dir);
     throw;
   }

@@ -4,6 +4,7 @@
 
 #include <cerrno>
 #include <chrono>
+#include <cstdio>
 #include <limits>
 #include <ctime>
 #include <memory>
@@ -14,12 +15,19 @@ namespace {
 
 using Statement = std::unique_ptr<sqlite3_stmt, decltype(&sqlite3_finalize)>;
 
-// SQLite reports a full disk as "disk I/O error" (or "database or disk is
-// full"); the system's errno says what happened, and where.
-std::string ErrorOf(sqlite3* db) {
+// SQLite reports a full disk as SQLITE_FULL ("database or disk is full", a
+// write to the -wal or the file) or as "disk I/O error" (growing the -shm
+// index); say what happened, and where. The system errno is kept from the last
+// I/O or open error only, so it counts for those codes alone.
+bool NoSpace(sqlite3* db) {
+  const int code = sqlite3_errcode(db);
   const int err = sqlite3_system_errno(db);
-  if (err == ENOSPC || err == EDQUOT || sqlite3_errcode(db) == SQLITE_FULL)
-    return std::string("no space left on device (") + sqlite3_db_filename(db, "main") + ")";
+  return code == SQLITE_FULL ||
+         ((code == SQLITE_IOERR || code == SQLITE_CANTOPEN) && (err == ENOSPC || err == EDQUOT));
+}
+
+std::string ErrorOf(sqlite3* db) {
+  if (NoSpace(db)) return std::string("no space left on device (") + sqlite3_db_filename(db, "main") + ")";
   return sqlite3_errmsg(db);
 }
 
@@ -44,6 +52,41 @@ std::string Text(sqlite3_stmt* s, int col) {
 
 // A writer waits this long for another process's transaction before failing.
 constexpr int kBusyTimeoutMs = 10000;
+
+// Opens `name` (a path, or a file: URI with SQLITE_OPEN_URI); errors name `file`.
+sqlite3* OpenDatabase(const std::string& name, int flags, const std::filesystem::path& file) {
+  sqlite3* db = nullptr;
+  if (sqlite3_open_v2(name.c_str(), &db, flags, nullptr) != SQLITE_OK) {
+    const std::string why = db ? ErrorOf(db) : "out of memory";
+    sqlite3_close(db);
+    throw std::runtime_error("results catalogue: cannot open " + file.string() + ": " + why);
+  }
+  sqlite3_busy_timeout(db, kBusyTimeoutMs);
+  return db;
+}
+
+// file:PATH?immutable=1 (RFC 3986 escapes for what SQLite's URI parser reads
+// as syntax): SQLite reads the file as it is, with no -wal, -shm or lock.
+std::string ImmutableUri(const std::filesystem::path& file) {
+  std::string uri = "file:";
+  for (const char c : std::filesystem::absolute(file).lexically_normal().string()) {
+    if (c == '%' || c == '?' || c == '#') {
+      char hex[4];
+      std::snprintf(hex, sizeof hex, "%%%02X", static_cast<unsigned char>(c));
+      uri += hex;
+    } else {
+      uri += c;
+    }
+  }
+  return uri + "?immutable=1";
+}
+
+// True when the catalogue's -wal holds nothing the file lacks (none, or empty).
+bool WalIsEmpty(const std::filesystem::path& file) {
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(file.string() + "-wal", ec);
+  return ec || size == 0;
+}
 
 constexpr const char* kSchema = R"sql(
 CREATE TABLE IF NOT EXISTS runs (
@@ -88,15 +131,17 @@ Catalog::Catalog(const std::filesystem::path& file, CatalogAccess access)
   const bool read_only = access == CatalogAccess::kReadOnly;
   std::error_code ec;
   if (file.has_parent_path() && !read_only) std::filesystem::create_directories(file.parent_path(), ec);
-  sqlite3* db = nullptr;
-  const int opened = sqlite3_open_v2(
-      file.c_str(), &db, read_only ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr);
-  db_.reset(db);
-  if (opened != SQLITE_OK)
-    throw std::runtime_error("results catalogue: cannot open " + file.string() + ": " +
-                             (db ? ErrorOf(db) : "out of memory"));
-  sqlite3_busy_timeout(db, kBusyTimeoutMs);
-  if (read_only) return;  // the file as it is: nothing written, so a full disk does not matter
+  db_.reset(OpenDatabase(file.string(), read_only ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE,
+                         file));
+  if (read_only) {
+    // A reader of a WAL file maps its -shm index, which takes disk space: on a
+    // full disk, a catalogue whose -wal is empty (closed cleanly) is read as
+    // the immutable file it then is. Otherwise the file as it is: nothing written.
+    if (sqlite3_exec(db_.get(), "SELECT 1 FROM sqlite_master LIMIT 1", nullptr, nullptr, nullptr) != SQLITE_OK &&
+        NoSpace(db_.get()) && WalIsEmpty(file))
+      db_.reset(OpenDatabase(ImmutableUri(file), SQLITE_OPEN_READONLY | SQLITE_OPEN_URI, file));
+    return;
+  }
   Execute("PRAGMA journal_mode=WAL;");
   Execute("PRAGMA synchronous=NORMAL;");
   Execute("PRAGMA foreign_keys=ON;");
@@ -106,14 +151,8 @@ Catalog::Catalog(const std::filesystem::path& file, CatalogAccess access)
 }
 
 void Catalog::Execute(const char* sql) const {
-  char* err = nullptr;
-  if (sqlite3_exec(db_.get(), sql, nullptr, nullptr, &err) != SQLITE_OK) {
-    const std::string msg = sqlite3_system_errno(db_.get()) == ENOSPC ? ErrorOf(db_.get())
-                            : err                                    ? err
-                                                                     : "unknown error";
-    sqlite3_free(err);
-    throw std::runtime_error(std::string("results catalogue: ") + msg);
-  }
+  if (sqlite3_exec(db_.get(), sql, nullptr, nullptr, nullptr) != SQLITE_OK)
+    throw std::runtime_error("results catalogue: " + ErrorOf(db_.get()));
 }
 
 long Catalog::BeginRun(const RunRow& run) {

@@ -69,7 +69,10 @@ void ClaimRunFolder(const fs::path& dir, const std::string& study_name, bool res
   if (!fs::exists(dir, ec) || (fs::is_directory(dir, ec) && fs::is_empty(dir, ec))) return;
   if (!fs::is_directory(dir, ec)) return;  // PrepareOutputDirectory says what it is
   const std::string prefix = "--out " + dir.string() + ": ";
-  if (!IsRunFolder(dir))
+  // A failed run leaves study.toml alone; --resume has found this folder as the
+  // run's in the catalogue, so that is enough for it (a new run needs more).
+  const bool failed_run = resume && fs::is_regular_file(dir / "study.toml", ec);
+  if (!IsRunFolder(dir) && !failed_run)
     throw StudyError(prefix + "exists, is not empty and is not a run folder (no study.toml with summary.json " +
                      "or run.lock); choose a new or empty folder");
   const std::string theirs = StudyNameOf(dir / "study.toml");

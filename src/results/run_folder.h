@@ -3,7 +3,8 @@
 // A run folder holds the run's study.toml and its summary.json (written at the
 // end) or its run.lock (written at the start, removed at the end). `--out`
 // must be a new or empty folder, or a run folder of the same study: a new run
-// replaces that folder's contents whole, --resume continues it. Anything else
+// replaces that folder's contents whole, --resume continues it (also a failed
+// run's, which keeps only study.toml: the catalogue names it). Anything else
 // (the user's own files, another study's run, /etc) is bad input.
 //
 // run.lock records the process: "pid host boot-id start-ticks". A lock whose
