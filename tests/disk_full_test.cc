@@ -26,6 +26,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <regex>
 #include <fstream>
 #include <set>
 #include <string>
@@ -96,6 +97,7 @@ class PrivateTmpfs {
 
   // A filler file that leaves `room` bytes free (a multiple of the page size).
   void Fill(std::size_t room) {
+    RemoveFiller();
     const int fd = ::open(View(mount_point_ / "filler").c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
     ASSERT_GE(fd, 0) << std::strerror(errno);
     const std::vector<char> block(64 * kKiB, 'x');
@@ -106,17 +108,27 @@ class PrivateTmpfs {
     ::close(fd);
     ASSERT_EQ(Available(), room);
   }
-  void RemoveFiller() { fs::remove(View(mount_point_ / "filler")); }
+  void RemoveFiller() {
+    std::error_code ec;
+    fs::remove(View(mount_point_ / "filler"), ec);
+  }
 
-  // `afcis ARGS...` inside the namespace: its exit status and output.
-  CliRun Afcis(const std::vector<std::string>& args) const {
+  // `afcis ARGS...` inside the namespace: its exit status and output. Without
+  // `gnuplot`, PATH names no directory, so that no plot is drawn.
+  CliRun Afcis(const std::vector<std::string>& args, bool gnuplot = true) const {
     std::vector<std::string> argv{cli_test::AfcisBinary()};
     argv.insert(argv.end(), args.begin(), args.end());
-    std::vector<char*> c_argv;
+    std::vector<std::string> env;
+    for (char** e = environ; *e; ++e)
+      if (gnuplot || std::strncmp(*e, "PATH=", 5) != 0) env.emplace_back(*e);
+    if (!gnuplot) env.emplace_back("PATH=/nonexistent");
+    std::vector<char*> c_argv, c_env;
     for (std::string& a : argv) c_argv.push_back(a.data());
+    for (std::string& e : env) c_env.push_back(e.data());
     c_argv.push_back(nullptr);
+    c_env.push_back(nullptr);
     return InNamespace([&] {
-      ::execv(c_argv[0], c_argv.data());
+      ::execve(c_argv[0], c_argv.data(), c_env.data());
       _exit(127);
     });
   }
@@ -289,6 +301,116 @@ TEST_F(DiskFull, CatalogueCommitSaysNoSpaceListStillWorksAndResumeLosesNothing) 
   ASSERT_EQ(static_cast<long>(idx.size()), kSweepPoints);
   for (long i = 0; i < kSweepPoints; ++i) ASSERT_EQ(idx[i], i);
   EXPECT_EQ(Slurp(tmpfs.View(run_dir / "points.csv")), Slurp(dir_ / "ref_run/points.csv"));
+}
+
+// The file a failed run says it had no space for: a run-folder file (through
+// WriteFileAtomically or the run lock) or the catalogue; "" when none is named.
+std::string FileWithoutSpace(const std::string& output) {
+  std::smatch m;
+  if (std::regex_search(output, m, std::regex(R"(cannot (write|create|flush|rename into) (\S+): No space left on device)")))
+    return fs::path(m[2].str()).filename().string();
+  if (std::regex_search(output, m, std::regex(R"(no space left on device \((\S+)\))")))
+    return fs::path(m[1].str()).filename().string();
+  return "";
+}
+
+// What a run on a full disk must leave in `out`: no temporary or lock file, and
+// every file whole (as the unbroken run's `ref`, or JSON that parses).
+void ExpectNothingHalfWritten(const PrivateTmpfs& tmpfs, const fs::path& out, const fs::path& ref) {
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(tmpfs.View(out), ec)) {
+    const std::string name = e.path().filename().string();
+    EXPECT_EQ(name.find(".tmp."), std::string::npos) << name;
+    EXPECT_NE(name, "run.lock");
+    if (name == "summary.json") {
+      EXPECT_TRUE(nlohmann::json::parse(Slurp(e.path()), nullptr, false).is_object()) << name;
+    } else if (name != "run.lock") {
+      EXPECT_EQ(Slurp(e.path()), Slurp(ref / name)) << name << " is not whole";
+    }
+  }
+}
+
+// (c) One simulate run for every amount of room, a page (tmpfs' unit) apart,
+// from none until the run succeeds, so that each file in turn is the one that
+// does not fit. gnuplot is kept out of it (its PNG is checked after).
+TEST_F(DiskFull, RunFilesThatDoNotFitAreNamedAndNeverHalfWritten) {
+  PrivateTmpfs tmpfs(mount_, 1024 * kKiB);
+  if (!tmpfs.error().empty()) GTEST_SKIP() << tmpfs.error();
+  const std::string study = (dir_ / "sim.toml").string();
+  std::ofstream(study) << "[study]\nname = \"full_sim\"\n[simulation]\nduration = 1.0\n";
+  const fs::path ref = dir_ / "ref_run";
+  ASSERT_EQ(cli_test::Afcis("run " + study + " --quiet --results " + (dir_ / "ref").string() + " --out " +
+                            ref.string()).status, 0);
+  const fs::path results = mount_ / "results", out = mount_ / "out";
+  const std::vector<std::string> run{"run", study, "--quiet", "--results", results.string(), "--out", out.string()};
+  auto clear = [&] {
+    fs::remove_all(tmpfs.View(results));
+    fs::remove_all(tmpfs.View(out));
+  };
+  std::set<std::string> named;  // every file a failed run named
+  // One run with `room` free: its exit status, the file it named and the files
+  // it left, checked as a full disk requires ("0" once it succeeds).
+  auto attempt = [&](std::size_t room) -> std::string {
+    clear();
+    tmpfs.Fill(room);
+    const CliRun r = tmpfs.Afcis(run, /*gnuplot=*/false);
+    if (r.status == 0) return "0";
+    SCOPED_TRACE(std::to_string(room / kKiB) + " KiB of room: " + r.output);
+    const std::string file = FileWithoutSpace(r.output);
+    EXPECT_NE(file, "") << "no file named with \"no space left on device\"";
+    EXPECT_FALSE(Contains(r.output, "disk I/O error"));
+    named.insert(file);
+    // Before the run has its lock (the catalogue cannot be opened, run.lock not
+    // written): bad --results/--out, status 2, nothing in the run folder.
+    const bool refused = Contains(r.output, "--results " + results.string() + ": ") ||
+                         Contains(r.output, "cannot write run.lock");
+    EXPECT_EQ(r.status, refused ? 2 : 1);
+    std::error_code ec;
+    EXPECT_TRUE(!refused || !fs::exists(tmpfs.View(out), ec) || fs::is_empty(tmpfs.View(out), ec));
+    ExpectNothingHalfWritten(tmpfs, out, ref);
+    std::string key = std::to_string(r.status) + " " + file + ":";
+    for (const auto& e : fs::directory_iterator(tmpfs.View(out), ec)) key += " " + e.path().filename().string();
+    // A run with a catalogue row ends "failed" in it, unless the disk has no
+    // room left even for that mark (two pages of -wal): then it stays "running".
+    const nlohmann::json state = CatalogueState(tmpfs, results / "catalog.sqlite");
+    if (refused || !state.contains("runs")) return key;
+    EXPECT_EQ(state["runs"].size(), 1u) << state;
+    const std::string status = state["runs"][0].value("status", "");
+    EXPECT_TRUE(status == "failed" || (status == "running" && tmpfs.Available() < 8 * kKiB)) << status;
+    return key;
+  };
+  // Rooms a page (4 KiB) apart; where a run 4 pages on ends the same way (the
+  // same error, the same files left), the three between do too and are skipped.
+  const std::size_t page = static_cast<std::size_t>(::sysconf(_SC_PAGESIZE));
+  std::size_t room = 0;  // ends as the least room the run succeeds in
+  std::string key = attempt(room);
+  while (key != "0") {
+    ASSERT_LT(room, 1024 * kKiB) << "the run never succeeded";
+    const std::size_t next = room + 4 * page;
+    const std::string ahead = attempt(next);
+    if (ahead != key) {  // something changes in between: each room in turn
+      for (room += page; room < next; room += page)
+        if (attempt(room) == "0") break;
+      if (room < next) break;  // it succeeded there
+    }
+    room = next;
+    key = ahead;
+  }
+  for (const char* file : {"catalog.sqlite", "run.lock", "study.toml", "traces.csv", "summary.json", "report.md"})
+    EXPECT_EQ(named.count(file), 1u) << file << " never was the file without space";
+  ExpectNothingHalfWritten(tmpfs, out, ref);
+
+  // gnuplot exits 0 leaving a cut PNG on a full disk: the PNG goes, with a
+  // warning, and the run (its data safe) succeeds. 2 pages more than the run
+  // needs without a plot is far from the ~90 KiB of signals.png.
+  if (cli_test::RunShell("command -v gnuplot").status != 0) GTEST_SKIP() << "gnuplot is not installed";
+  clear();
+  tmpfs.Fill(room + 2 * page);
+  const CliRun plotted = tmpfs.Afcis(run);
+  EXPECT_EQ(plotted.status, 0) << plotted.output;
+  EXPECT_TRUE(Contains(plotted.output, "signals.png incomplete")) << plotted.output;
+  EXPECT_FALSE(fs::exists(tmpfs.View(out / "signals.png")));
+  ExpectNothingHalfWritten(tmpfs, out, ref);
 }
 
 }  // namespace

@@ -73,6 +73,33 @@ Catalog OpenCatalog(const fs::path& file) {
   }
 }
 
+// From run.lock on: releases it however the run ends, and marks a run that
+// ends by an exception "failed" once it has a catalogue row. On a full disk that
+// mark may fail too: the first error is the one to tell, and the row stays
+// "running", which --resume continues as it does "failed".
+class RunEndGuard {
+ public:
+  RunEndGuard(Catalog& catalog, const long& run, fs::path dir) : catalog_(catalog), run_(run), dir_(std::move(dir)) {}
+  RunEndGuard(const RunEndGuard&) = delete;
+  RunEndGuard& operator=(const RunEndGuard&) = delete;
+  ~RunEndGuard() {
+    if (!finished_ && run_ != 0) {
+      try {
+        catalog_.FinishRun(run_, "failed");
+      } catch (const std::exception&) {
+      }
+    }
+    ReleaseRunLock(dir_);
+  }
+  void Finished() { finished_ = true; }
+
+ private:
+  Catalog& catalog_;
+  const long& run_;  // 0 until the row exists
+  fs::path dir_;
+  bool finished_ = false;
+};
+
 }  // namespace
 
 std::string RunDirInCatalog(const fs::path& results_root, const fs::path& dir) {
@@ -136,6 +163,7 @@ RunSummary RunStudy(const Study& study, const RunOptions& options,
   ClaimRunFolder(dir, study.meta.name, options.resume);
   PrepareOutputDirectory(dir);
   TakeRunLock(dir);
+  RunEndGuard guard(catalog, run, dir);
   WriteFileAtomically(dir / "study.toml", ResolvedStudyToml(study));
   if (options.resume)
     catalog.ReopenRun(run);
@@ -167,15 +195,6 @@ RunSummary RunStudy(const Study& study, const RunOptions& options,
   } catch (const Interrupted& e) {
     // Stopped before there was anything to keep: the run folder says so.
     result = {{"kind", StudyKindName(study.meta.kind)}, {"interrupted", e.what()}};
-  } catch (...) {
-    // On a full disk marking the row may fail too: the first error is the one to
-    // tell (the row stays "running", which --resume continues like "failed").
-    try {
-      catalog.FinishRun(run, "failed");
-    } catch (const std::runtime_error&) {
-    }
-    ReleaseRunLock(dir);
-    throw;
   }
   summary.status = ctx.Interrupted()             ? "interrupted"
                    : result.value("diverged", false) ? "diverged"
@@ -194,7 +213,7 @@ RunSummary RunStudy(const Study& study, const RunOptions& options,
   result["plot_scripts"] = PlotManifest(dir);
   WriteFileAtomically(dir / "summary.json", result.dump(2) + "\n");
   catalog.FinishRun(run, summary.status);
-  ReleaseRunLock(dir);
+  guard.Finished();
   return summary;
 }
 

@@ -2,6 +2,8 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <fstream>
 #include <sstream>
 #include <stdexcept>
 
@@ -30,9 +32,32 @@ std::string GnuplotDataFile(const std::string& path) {
   return GnuplotQuote(plain ? path : "./" + path);
 }
 
+namespace {
+
+// A PNG ends with its IEND chunk: 0000 0000 "IEND" AE42 6082.
+bool EndsLikeAPng(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  char tail[8] = {};
+  in.seekg(-8, std::ios::end);
+  return in.read(tail, sizeof tail) && std::memcmp(tail, "IEND\xAE\x42\x60\x82", 8) == 0;
+}
+
+}  // namespace
+
 bool RunGnuplot(const std::filesystem::path& dir, const std::string& script_name) {
   // No shell: gnuplot gets the script name as its one argument, in `dir`.
   const auto result = RunProgram({"gnuplot", script_name}, dir, /*capture_output=*/false);
+  // gnuplot exits 0 with a cut PNG when the disk fills: remove what it wrote
+  // (each script draws NAME.png), so no half-written file is left.
+  const std::filesystem::path png = dir / std::filesystem::path(script_name).replace_extension(".png");
+  std::error_code ec;
+  if (result && result->exit_code == 0 && std::filesystem::exists(png, ec) && !EndsLikeAPng(png)) {
+    std::filesystem::remove(png, ec);
+    std::fprintf(stderr, "afcis: warning: gnuplot %s left %s incomplete (no space left on device?) and it was "
+                 "removed; the plot can be drawn later with `gnuplot %s`\n",
+                 (dir / script_name).c_str(), png.c_str(), script_name.c_str());
+    return false;
+  }
   if (result && result->exit_code == 0) return true;
   // The data is safe in the run's CSV files: a missing plot is a warning.
   std::fprintf(stderr,

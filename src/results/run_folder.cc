@@ -115,8 +115,12 @@ void TakeRunLock(const fs::path& dir) {
   }
   const std::string line = LockLine(static_cast<long>(::getpid()));
   const bool written = ::write(fd, line.data(), line.size()) == static_cast<ssize_t>(line.size());
+  const int err = errno;
   ::close(fd);
-  if (!written) throw StudyError("--out " + dir.string() + ": cannot write run.lock: " + std::strerror(errno));
+  if (!written) {
+    ::unlink(lock.c_str());  // an empty lock would make the folder look like a run's
+    throw StudyError("--out " + dir.string() + ": cannot write run.lock: " + std::strerror(err));
+  }
 }
 
 void ReleaseRunLock(const fs::path& dir) { ::unlink((dir / "run.lock").c_str()); }
