@@ -19,6 +19,7 @@
 #include <sched.h>
 #include <signal.h>
 #include <sys/mount.h>
+#include <sys/prctl.h>
 #include <sys/statvfs.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -176,6 +177,7 @@ class PrivateTmpfs {
   [[noreturn]] static void HoldNamespace(int ready, const fs::path& mount_point, const std::string& options,
                                          bool root, const std::string& uid_map, const std::string& gid_map) {
     const char* refused = nullptr;
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);  // a test that crashes takes its tmpfs with it
     if (::unshare(root ? CLONE_NEWNS : CLONE_NEWUSER | CLONE_NEWNS) != 0)
       refused = "unshare";
     else if (!root && !(WriteProc("/proc/self/setgroups", "deny") && WriteProc("/proc/self/uid_map", uid_map) &&
@@ -325,7 +327,7 @@ void ExpectNothingHalfWritten(const PrivateTmpfs& tmpfs, const fs::path& out, co
     if (name == "summary.json") {
       EXPECT_TRUE(nlohmann::json::parse(Slurp(e.path()), nullptr, false).is_object()) << name;
     } else if (name != "run.lock") {
-      EXPECT_EQ(Slurp(e.path()), Slurp(ref / name)) << name << " is not whole";
+      EXPECT_TRUE(Slurp(e.path()) == Slurp(ref / name)) << name << " is not whole";
     }
   }
 }
