@@ -5,6 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/report_markdown.h"
+#include "results/atomic_file.h"
 #include "results/gnuplot.h"
 #include "results/plot_manifest.h"
 #include "study/study_error.h"
@@ -13,18 +15,31 @@ namespace afcis {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+// A regular file of RUN_DIR itself: not a link to a file elsewhere.
+bool OwnFile(const fs::path& run_dir, const char* name) {
+  std::error_code ec;
+  const fs::path file = fs::canonical(run_dir / name, ec);
+  return !ec && fs::is_regular_file(file) && file.parent_path() == fs::canonical(run_dir, ec) && !ec;
+}
+
+}  // namespace
+
 int RunReport(const fs::path& run_dir, bool quiet) {
   const fs::path summary_file = run_dir / "summary.json";
   nlohmann::json summary;
-  if (fs::is_regular_file(summary_file)) {
+  if (OwnFile(run_dir, "summary.json")) {
     std::ifstream in(summary_file);
     summary = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
   }
   if (!summary.is_object() || !summary.contains("kind") || !summary.contains("plot_scripts") ||
-      !fs::is_regular_file(run_dir / "study.toml"))
+      !summary.contains("configuration") || !OwnFile(run_dir, "study.toml"))
     throw StudyError(run_dir.string() +
                      ": not a run folder (a run folder holds the summary.json and study.toml "
-                     "that `afcis run` or `afcis simulate` wrote)");
+                     "that `afcis run` wrote, as files of that folder, not links to files elsewhere)");
+  const std::optional<std::string> md = ReportMarkdownOf(summary, run_dir);
+  if (md) WriteFileAtomically(run_dir / "report.md", *md);
   int drawn = 0, failed = 0;
   for (const ManifestScript& s : CheckPlotManifest(summary.value("plot_scripts", nlohmann::json()),
                                                    run_dir)) {
@@ -36,8 +51,9 @@ int RunReport(const fs::path& run_dir, bool quiet) {
     (RunGnuplot(s.file.parent_path(), s.file.filename().string()) ? drawn : failed)++;
   }
   if (!quiet)
-    std::printf("%s: %d plot(s) redrawn%s; read %s\n", run_dir.c_str(), drawn,
-                failed ? (", " + std::to_string(failed) + " not drawn").c_str() : "",
+    std::printf("%s: report.md %s, %d plot(s) redrawn%s; read %s\n", run_dir.c_str(),
+                md ? "rebuilt from the run's own files" : "kept (a paper study with CSV roads: they live outside the run folder)",
+                drawn, failed ? (", " + std::to_string(failed) + " not drawn").c_str() : "",
                 (run_dir / "report.md").c_str());
   return failed ? 1 : 0;
 }
