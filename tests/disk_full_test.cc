@@ -334,7 +334,8 @@ void ExpectNothingHalfWritten(const PrivateTmpfs& tmpfs, const fs::path& out, co
 
 // (c) One simulate run for every amount of room, a page (tmpfs' unit) apart,
 // from none until the run succeeds, so that each file in turn is the one that
-// does not fit. gnuplot is kept out of it (its PNG is checked after).
+// does not fit; then `afcis report` with no room. gnuplot is kept out of it
+// (its PNG is checked after).
 TEST_F(DiskFull, RunFilesThatDoNotFitAreNamedAndNeverHalfWritten) {
   PrivateTmpfs tmpfs(mount_, 1024 * kKiB);
   if (!tmpfs.error().empty()) GTEST_SKIP() << tmpfs.error();
@@ -398,9 +399,18 @@ TEST_F(DiskFull, RunFilesThatDoNotFitAreNamedAndNeverHalfWritten) {
     room = next;
     key = ahead;
   }
+  ExpectNothingHalfWritten(tmpfs, out, ref);
+  // report.md, written last and smaller than summary.json, finds no room
+  // reliably only alone: `afcis report` rebuilds it on a disk with none left.
+  fs::remove(tmpfs.View(out / "report.md"));
+  tmpfs.Fill(0);
+  const CliRun report = tmpfs.Afcis({"report", out.string()}, /*gnuplot=*/false);
+  EXPECT_EQ(report.status, 1) << report.output;
+  named.insert(FileWithoutSpace(report.output));
+  EXPECT_FALSE(fs::exists(tmpfs.View(out / "report.md")));
+  ExpectNothingHalfWritten(tmpfs, out, ref);
   for (const char* file : {"catalog.sqlite", "run.lock", "study.toml", "traces.csv", "summary.json", "report.md"})
     EXPECT_EQ(named.count(file), 1u) << file << " never was the file without space";
-  ExpectNothingHalfWritten(tmpfs, out, ref);
 
   // gnuplot exits 0 leaving a cut PNG on a full disk: the PNG goes, with a
   // warning, and the run (its data safe) succeeds. 2 pages more than the run
