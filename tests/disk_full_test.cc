@@ -10,8 +10,10 @@
 //  (b) `afcis list` reads the full disk's catalogue (after that failure, and
 //      after a clean close, when SQLite would have to create its -shm index);
 //  (c) run-folder files hitting ENOSPC (traces.csv, summary.json, report.md,
-//      ...): exit 1 (README: "1 a failed ... run"), the message names the file,
-//      and no half-written or temporary file is left.
+//      ...): exit 1 (README: "1 a failed ... run"; 2, nothing written, when the
+//      catalogue cannot be opened or run.lock not written), the message names
+//      the file, and no half-written or temporary file is left, not even a PNG
+//      gnuplot cut short.
 // The test is skipped, with the reason, only where the kernel refuses the
 // namespace or the mount.
 #include <fcntl.h>
@@ -27,8 +29,8 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <regex>
 #include <fstream>
+#include <regex>
 #include <set>
 #include <string>
 #include <vector>
