@@ -69,7 +69,10 @@ void ClaimRunFolder(const fs::path& dir, const std::string& study_name, bool res
   if (!fs::exists(dir, ec) || (fs::is_directory(dir, ec) && fs::is_empty(dir, ec))) return;
   if (!fs::is_directory(dir, ec)) return;  // PrepareOutputDirectory says what it is
   const std::string prefix = "--out " + dir.string() + ": ";
-  if (!IsRunFolder(dir))
+  // A failed run leaves study.toml alone; --resume has found this folder as the
+  // run's in the catalogue, so that is enough for it (a new run needs more).
+  const bool failed_run = resume && fs::is_regular_file(dir / "study.toml", ec);
+  if (!IsRunFolder(dir) && !failed_run)
     throw StudyError(prefix + "exists, is not empty and is not a run folder (no study.toml with summary.json " +
                      "or run.lock); choose a new or empty folder");
   const std::string theirs = StudyNameOf(dir / "study.toml");
@@ -112,8 +115,12 @@ void TakeRunLock(const fs::path& dir) {
   }
   const std::string line = LockLine(static_cast<long>(::getpid()));
   const bool written = ::write(fd, line.data(), line.size()) == static_cast<ssize_t>(line.size());
+  const int err = errno;
   ::close(fd);
-  if (!written) throw StudyError("--out " + dir.string() + ": cannot write run.lock: " + std::strerror(errno));
+  if (!written) {
+    ::unlink(lock.c_str());  // an empty lock would make the folder look like a run's
+    throw StudyError("--out " + dir.string() + ": cannot write run.lock: " + std::strerror(err));
+  }
 }
 
 void ReleaseRunLock(const fs::path& dir) { ::unlink((dir / "run.lock").c_str()); }
