@@ -261,7 +261,9 @@ double RandomSweepHypervolume(const Study& study, long samples, long* front_size
   const ParetoProblem pp(study, std::nullopt);
   std::vector<SweepVariable> variables;
   for (const SearchVariable& v : pp.spec.tune.variables) variables.push_back({v.name, v.lower, v.upper, 2, v.log_scale, {}});
-  const std::vector<std::vector<double>> u = DesignPoints({SweepMethod::kRandom, samples, 20081227}, variables);
+  std::vector<std::vector<double>> u;
+  DesignGenerator({SweepMethod::kRandom, samples, 20081227}, variables)
+      .ForEach(0, samples, [&](long, const std::vector<double>& p) { u.push_back(p); });
   std::vector<std::vector<double>> feasible;
   for (std::size_t first = 0; first < u.size(); first += 512) {
     std::vector<std::vector<double>> xs;

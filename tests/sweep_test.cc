@@ -1,4 +1,4 @@
-// Sweeps: design counts and bounds, the same points.csv for any --jobs, and a
+// Sweeps (designs: sweep_design_test.cc): the same points.csv for any --jobs, and a
 // run killed with SIGKILL part-way that --resume completes with every point
 // exactly once and an intact catalogue.
 #include <gtest/gtest.h>
@@ -20,65 +20,11 @@
 #include "app/run_command.h"
 #include "results/catalog.h"
 #include "cli_support.h"
-#include "tuners/sweep_design.h"
 
 namespace afcis {
 namespace {
 
 namespace fs = std::filesystem;
-
-TEST(SweepDesign, GridHasTheProductOfItsLevelsAndHitsTheBounds) {
-  const std::vector<SweepVariable> vars{{"a", 1, 3, 3, false, {}}, {"b", 10, 1000, 3, true, {}},
-                                        {"c", 0, 0, 1, false, {"x", "y"}}};
-  const SweepDesign grid{SweepMethod::kGrid, 0, 1};
-  EXPECT_EQ(DesignPointCount(grid, vars), 18);
-  const auto pts = DesignPoints(grid, vars);
-  ASSERT_EQ(pts.size(), 18u);
-  std::set<double> a, b;
-  std::set<std::size_t> c;
-  for (const auto& p : pts) {
-    a.insert(ValueAt(vars[0], p[0]));
-    b.insert(ValueAt(vars[1], p[1]));
-    c.insert(ChoiceAt(vars[2], p[2]));
-  }
-  EXPECT_EQ(a, (std::set<double>{1, 2, 3}));
-  EXPECT_EQ(b.size(), 3u);
-  EXPECT_DOUBLE_EQ(*b.begin(), 10);
-  EXPECT_NEAR(*std::next(b.begin()), 100, 1e-9);  // log scale: the geometric midpoint
-  EXPECT_DOUBLE_EQ(*b.rbegin(), 1000);
-  EXPECT_EQ(c, (std::set<std::size_t>{0, 1}));
-}
-
-TEST(SweepDesign, SpaceFillingDesignsHaveTheirCountAndStayInBounds) {
-  const std::vector<SweepVariable> vars{{"a", -1, 1, 0, false, {}}, {"b", 0.1, 10, 0, true, {}},
-                                        {"c", 0, 0, 1, false, {"p", "q", "r"}}};
-  for (SweepMethod m : {SweepMethod::kLhs, SweepMethod::kSobol, SweepMethod::kRandom}) {
-    const SweepDesign d{m, 64, 9};
-    const auto pts = DesignPoints(d, vars);
-    ASSERT_EQ(pts.size(), 64u);
-    ASSERT_EQ(DesignPointCount(d, vars), 64);
-    std::set<std::size_t> choices;
-    for (const auto& p : pts) {
-      ASSERT_GE(ValueAt(vars[0], p[0]), -1.0);
-      ASSERT_LE(ValueAt(vars[0], p[0]), 1.0);
-      ASSERT_GE(ValueAt(vars[1], p[1]), 0.1);
-      ASSERT_LE(ValueAt(vars[1], p[1]), 10.0);
-      choices.insert(ChoiceAt(vars[2], p[2]));
-    }
-    EXPECT_EQ(choices.size(), 3u);
-    EXPECT_EQ(DesignPoints(d, vars), pts);  // a pure function of the seed
-  }
-  // LHS: one point per stratum of every dimension.
-  const auto lhs = DesignPoints({SweepMethod::kLhs, 16, 3}, vars);
-  std::set<int> strata;
-  for (const auto& p : lhs) strata.insert(static_cast<int>(p[0] * 16));
-  EXPECT_EQ(strata.size(), 16u);
-  // Sobol: the first points of the base-2 sequence in dimension 1.
-  const auto sobol = DesignPoints({SweepMethod::kSobol, 3, 0}, vars);
-  EXPECT_EQ(sobol[0][0], 0.5);
-  EXPECT_EQ(sobol[1][0], 0.75);
-  EXPECT_EQ(sobol[2][0], 0.25);
-}
 
 using cli_test::FreshDir;
 using cli_test::Slurp;

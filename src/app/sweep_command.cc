@@ -28,13 +28,82 @@ namespace {
 namespace fs = std::filesystem;
 using json = nlohmann::json;
 
-void RunLocally(const RunContext& ctx, const std::vector<std::vector<long>>& chunks,
-                const std::function<std::vector<EvaluationRow>(const std::vector<long>&)>& compute,
-                const std::function<void(std::vector<EvaluationRow>)>& store) {
+// A work item names its points as runs of consecutive indices, [b0, e0, b1, e1,
+// ...] (half-open): a few longs per chunk whatever its size; the rank that
+// computes it generates the coordinates (DesignGenerator, the same on every rank).
+SweepChunk ChunkOf(const DesignGenerator& design, const std::vector<long>& item) {
+  SweepChunk chunk;
+  for (std::size_t k = 0; k + 1 < item.size(); k += 2)
+    design.ForEach(item[k], item[k + 1], [&](long i, const std::vector<double>& u) {
+      chunk.index.push_back(i);
+      chunk.u.push_back(u);
+    });
+  return chunk;
+}
+
+// The points a run has still to compute and its work items, never listed one by
+// one: the gaps between the stored points as index runs, and per run the number
+// of missing points before it. Item c holds missing points c * chunk .. (c + 1) *
+// chunk - 1 in index order, so a fresh run's items are [c * chunk, (c + 1) * chunk).
+class MissingPoints {
+ public:
+  MissingPoints(long n, const std::vector<long>& stored, long chunk) : chunk_(chunk) {
+    long next = 0;  // first index not yet placed in a run or known stored
+    for (long s : stored) {  // ascending (Catalog::PointIndices)
+      if (s < next || s >= n) continue;
+      if (s > next) AddRun(next, s);
+      next = s + 1;
+    }
+    if (next < n) AddRun(next, n);
+  }
+  long count() const { return missing_; }
+  long chunks() const { return (missing_ + chunk_ - 1) / chunk_; }
+
+  std::vector<long> Item(long c) const {
+    long first = c * chunk_;  // rank among the missing points
+    const long last = std::min(missing_, first + chunk_);
+    auto r = std::upper_bound(before_.begin(), before_.end(), first) - before_.begin() - 1;
+    std::vector<long> item;
+    for (; first < last; ++r) {
+      const long begin = runs_[r].first + (first - before_[r]);
+      const long end = std::min(runs_[r].second, begin + (last - first));
+      item.insert(item.end(), {begin, end});
+      first += end - begin;
+    }
+    return item;
+  }
+
+ private:
+  void AddRun(long begin, long end) {
+    runs_.emplace_back(begin, end);
+    before_.push_back(missing_);
+    missing_ += end - begin;
+  }
+  long chunk_;
+  long missing_ = 0;
+  std::vector<std::pair<long, long>> runs_;
+  std::vector<long> before_;
+};
+
+// Items per call of an MPI farm: the farm takes a list, the sweep hands it out
+// in waves so that the list stays small (~1 MB) and Ctrl-C is seen between waves.
+constexpr long kFarmWave = 16384;
+
+void RunChunks(const RunContext& ctx, const MissingPoints& missing,
+               const std::function<std::vector<EvaluationRow>(const std::vector<long>&)>& compute,
+               const std::function<void(std::vector<EvaluationRow>)>& store) {
+  if (ctx.farm) {
+    for (long first = 0; first < missing.chunks() && !ctx.Interrupted(); first += kFarmWave) {
+      std::vector<std::vector<long>> items;
+      for (long c = first; c < std::min(missing.chunks(), first + kFarmWave); ++c) items.push_back(missing.Item(c));
+      ctx.farm(items, [&](const std::string& reply) { store(DecodeRows(reply)); });
+    }
+    return;
+  }
   std::mutex mutex;
-  ParallelFor(static_cast<long>(chunks.size()), ctx.jobs, [&](long c) {
+  ParallelFor(missing.chunks(), ctx.jobs, [&](long c) {
     if (ctx.Interrupted()) return;
-    std::vector<EvaluationRow> rows = compute(chunks[c]);
+    std::vector<EvaluationRow> rows = compute(missing.Item(c));
     std::lock_guard lock(mutex);
     store(std::move(rows));
   });
@@ -101,13 +170,31 @@ bool RoadVaries(const SweepSpec& spec) {
                      [](const SweepVariable& v) { return KeyChangesSimulationRoad(v.path); });
 }
 
+// Refuses bad points before running any (Nyquist, bands): bad input, not a
+// failed run. Walks the design in order without keeping its points.
+void CheckSweepPoints(const Study& study, const SweepSpec& spec, const DesignGenerator& design) {
+  design.ForEach(0, design.size(), [&](long i, const std::vector<double>& u) {
+    if (auto conflict = FindKeyConflict(PointConfig(study.config, spec.variables, u), study.psd))
+      throw StudyError(study.source.string() + ": sweep point " + std::to_string(i) + " " +
+                       PointParametersJson(spec.variables, u) + ": " + conflict->key + " = " +
+                       FormatNumber(conflict->value) + ": " + conflict->requirement);
+  });
+}
+
 }  // namespace
 
 std::vector<EvaluationRow> EvaluateSweepChunk(const Study& study, const SweepSpec& spec,
                                               const std::vector<std::vector<double>>& points,
                                               const std::vector<long>& chunk) {
+  SweepChunk own{chunk, {}};
+  for (long i : chunk) own.u.push_back(points.at(i));
+  return EvaluateSweepChunk(study, spec, own);
+}
+
+std::vector<EvaluationRow> EvaluateSweepChunk(const Study& study, const SweepSpec& spec, const SweepChunk& points) {
+  const std::vector<long>& chunk = points.index;
   std::vector<SimulationConfig> configs;
-  for (long i : chunk) configs.push_back(PointConfig(study.config, spec.variables, points.at(i)));
+  for (const std::vector<double>& u : points.u) configs.push_back(PointConfig(study.config, spec.variables, u));
   std::vector<EvaluationRow> rows;
   // Points that leave the passive baseline alone share one objective (one passive
   // simulation per chunk); a point that changes it gets its own.
@@ -118,7 +205,7 @@ std::vector<EvaluationRow> EvaluateSweepChunk(const Study& study, const SweepSpe
     for (std::size_t k = 0; k < chunk.size(); ++k) {
       const CompositeObjective own(*spec.objective, {{"point", configs[k]}}, study.psd);
       const Evaluation e = own.Evaluate({configs[k]});
-      rows.push_back(RowOf(spec, points[chunk[k]], chunk[k], e.scenarios[0].metrics, e.scenarios[0].outcome,
+      rows.push_back(RowOf(spec, points.u[k], chunk[k], e.scenarios[0].metrics, e.scenarios[0].outcome,
                            e.objective, e.feasible));
     }
     return rows;
@@ -135,10 +222,10 @@ std::vector<EvaluationRow> EvaluateSweepChunk(const Study& study, const SweepSpe
   for (std::size_t k = 0; k < chunk.size(); ++k) {
     if (shared) {
       const Evaluation e = shared->Score({{runs[k].metrics, runs[k].outcome}});
-      rows.push_back(RowOf(spec, points[chunk[k]], chunk[k], runs[k].metrics, runs[k].outcome, e.objective,
+      rows.push_back(RowOf(spec, points.u[k], chunk[k], runs[k].metrics, runs[k].outcome, e.objective,
                            e.feasible));
     } else {
-      rows.push_back(RowOf(spec, points[chunk[k]], chunk[k], runs[k].metrics, runs[k].outcome, std::nan(""),
+      rows.push_back(RowOf(spec, points.u[k], chunk[k], runs[k].metrics, runs[k].outcome, std::nan(""),
                            !runs[k].outcome.diverged));
     }
   }
@@ -148,39 +235,21 @@ std::vector<EvaluationRow> EvaluateSweepChunk(const Study& study, const SweepSpe
 json RunSweep(const Study& study, const RunContext& ctx, Catalog& catalog, long run) {
   SweepSpec spec = ReadSweepSpec(study);
   if (ctx.seed) spec.design.seed = *ctx.seed;
-  const std::vector<std::vector<double>> points = DesignPoints(spec.design, spec.variables);
-  const long n = static_cast<long>(points.size());
-  // Refuse bad points before running any (Nyquist, bands): bad input, not a failed run.
-  for (long i = 0; i < n; ++i)
-    if (auto conflict = FindKeyConflict(PointConfig(study.config, spec.variables, points[i]), study.psd))
-      throw StudyError(study.source.string() + ": sweep point " + std::to_string(i) + " " +
-                       PointParametersJson(spec.variables, points[i]) + ": " + conflict->key + " = " +
-                       FormatNumber(conflict->value) + ": " + conflict->requirement);
+  const DesignGenerator design(spec.design, spec.variables);
+  const long n = design.size();
+  CheckSweepPoints(study, spec, design);
 
-  const std::vector<long> stored = catalog.PointIndices(run);
-  const std::set<long> done(stored.begin(), stored.end());
-  std::vector<std::vector<long>> chunks;
-  for (long i = 0; i < n; ++i) {
-    if (done.count(i)) continue;
-    if (chunks.empty() || static_cast<long>(chunks.back().size()) == spec.chunk) chunks.emplace_back();
-    chunks.back().push_back(i);
-  }
-  const long missing = n - static_cast<long>(done.size());
-
-  Progress progress("sweep " + study.meta.name, missing, ctx.quiet, ctx.interrupted);
+  const MissingPoints missing(n, catalog.PointIndices(run), spec.chunk);
+  Progress progress("sweep " + study.meta.name, missing.count(), ctx.quiet, ctx.interrupted);
   long finished = 0;
   const auto start = std::chrono::steady_clock::now();
-  auto compute = [&](const std::vector<long>& chunk) { return EvaluateSweepChunk(study, spec, points, chunk); };
+  auto compute = [&](const std::vector<long>& item) { return EvaluateSweepChunk(study, spec, ChunkOf(design, item)); };
   auto store = [&](std::vector<EvaluationRow> rows) {
     catalog.AddEvaluations(run, rows);
     finished += static_cast<long>(rows.size());
     progress.Update(finished);
   };
-  if (ctx.farm) {
-    ctx.farm(chunks, [&](const std::string& reply) { store(DecodeRows(reply)); });
-  } else {
-    RunLocally(ctx, chunks, compute, store);
-  }
+  RunChunks(ctx, missing, compute, store);
   progress.Finish();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
@@ -253,9 +322,9 @@ json RunSweep(const Study& study, const RunContext& ctx, Catalog& catalog, long 
 void RunSweepWorker(const Study& study, std::optional<std::uint64_t> seed) {
   SweepSpec spec = ReadSweepSpec(study);
   if (seed) spec.design.seed = *seed;
-  const std::vector<std::vector<double>> points = DesignPoints(spec.design, spec.variables);
-  ServeMpiFarm([&](const std::vector<long>& chunk) {
-    return EncodeRows(EvaluateSweepChunk(study, spec, points, chunk));
+  const DesignGenerator design(spec.design, spec.variables);
+  ServeMpiFarm([&](const std::vector<long>& item) {
+    return EncodeRows(EvaluateSweepChunk(study, spec, ChunkOf(design, item)));
   });
 }
 

@@ -3,6 +3,7 @@
 // points as they finish, so that `afcis run STUDY --resume` after a crash, a
 // kill or Ctrl-C computes only the missing points. Point i depends on i alone:
 // points.csv is the same for any --jobs, chunking, order or number of MPI ranks.
+// The design is generated chunk by chunk (DesignGenerator), never held whole.
 // Writes RUN_DIR/points.csv, sweep.png/.gp, summary.json and report.md.
 #pragma once
 
@@ -15,11 +16,19 @@
 
 namespace afcis {
 
+// The points of one work unit: their indices and coordinates, u[k] for index[k].
+struct SweepChunk {
+  std::vector<long> index;
+  std::vector<std::vector<double>> u;
+};
+
 // Simulates the points of one chunk: their catalogue rows (idx = point index).
 // With an objective, points that only vary controller gains, M', force gain,
 // controller type or shaper keys share one passive baseline per chunk. On a
 // fixed road (no objective, or a shared baseline) neighbouring points run in the
 // batched kernel (SimulateMetricsBatched): the same numbers, several at once.
+std::vector<EvaluationRow> EvaluateSweepChunk(const Study& study, const SweepSpec& spec, const SweepChunk& points);
+// The same for points listed by the caller (afcis.simulate_many): `chunk` indexes `points`.
 std::vector<EvaluationRow> EvaluateSweepChunk(const Study& study, const SweepSpec& spec,
                                               const std::vector<std::vector<double>>& points,
                                               const std::vector<long>& chunk);
