@@ -14,6 +14,8 @@
 #include <random>
 #include <set>
 
+#include "app/study_checks.h"
+#include "study/study_file.h"
 #include "tuners/nlopt_search.h"
 #include "tuners/sweep_design.h"
 
@@ -239,6 +241,33 @@ TEST(SweepDesign, StateIsWhatTheEstimateSaysAndNotThePoints) {
   EXPECT_LT(DesignStateBytes({SweepMethod::kRandom, n, 3}, vars), 64e3);
   EXPECT_LT(DesignStateBytes({SweepMethod::kSobol, 100000000, 3}, vars), 4e3);
   EXPECT_NEAR(DesignStateBytes({SweepMethod::kLhs, n, 3}, vars), 3 * 4.0 * n, 0.02 * 3 * 4.0 * n);
+}
+
+
+// The memory estimate of a sweep (study_checks.cc) counts the design's state,
+// not 10^8 point vectors: a random or sobol design adds kilobytes whatever its
+// size, an lhs design its 4 B per variable per point; the rest grows with the
+// rows the report reads back. 6.1 GB was the materialised design of 10^8
+// points of 3 variables (issue 13 item 11).
+TEST(SweepDesign, MemoryEstimateCountsTheDesignsStateNotItsPoints) {
+  auto estimate = [](const std::string& method, long samples) {
+    const Study study = ParseStudy(
+        "[study]\nname = \"big\"\nkind = \"sweep\"\n[sweep]\nmethod = \"" + method +
+            "\"\nsamples = " + std::to_string(samples) +
+            "\nmetrics = [\"rms_body_acc\"]\n"
+            "[[sweep.variables]]\npath = \"controller.kp\"\nlower = 5000.0\nupper = 40000.0\n"
+            "[[sweep.variables]]\npath = \"controller.mass_estimate\"\nlower = 145.0\nupper = 435.0\nscale = \"log\"\n"
+            "[[sweep.variables]]\npath = \"shaper.type\"\nvalues = [\"none\", \"zv\", \"zvd\"]\n",
+        "big.toml", ".");
+    return EstimateRun(study, 1).bytes;
+  };
+  const double per_row_random = (estimate("random", 100000000) - estimate("random", 1000000)) / 99e6;
+  const double per_row_sobol = (estimate("sobol", 100000000) - estimate("sobol", 1000000)) / 99e6;
+  const double per_row_lhs = (estimate("lhs", 100000000) - estimate("lhs", 1000000)) / 99e6;
+  EXPECT_NEAR(per_row_random - per_row_sobol, 2504.0 / 65536, 0.01);  // random: a 2.5 KB checkpoint per 65536 points
+  EXPECT_NEAR(per_row_lhs - per_row_sobol, 3 * (4.0 + 2504.0 / 65536), 0.01);  // lhs: a uint32 stratum and checkpoints per variable
+  EXPECT_GT(per_row_sobol, 200.0);  // the rows read back: a few hundred bytes each (measured 428 B)
+  EXPECT_LT(per_row_sobol, 1000.0);
 }
 
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "base/number_text.h"
+#include "results/catalog.h"
 #include "sim/trace.h"
 #include "study/compare_spec.h"
 #include "study/fit_spec.h"
@@ -110,6 +111,47 @@ void CheckSectionsRead(const Study& study) {
   }
 }
 
+// Bytes of one stored sweep row as the report reads it back: the EvaluationRow
+// with its parameters and metrics JSON (a key and up to 24 characters of number
+// each, 32 B of allocation per text), and its points.csv line twice (the stream
+// and the string written from it). 200000 rows of 3 variables and 3 metrics
+// measured 428 B a row (peak RSS of `afcis run`, 50000 vs 200000 points).
+double SweepRowBytes(const SweepSpec& spec) {
+  double parameters = 2, metrics = 2, csv = 24;
+  for (const SweepVariable& v : spec.variables) {
+    double text = 24;
+    if (!v.choices.empty()) {
+      text = 0;
+      for (const std::string& c : v.choices) text = std::max(text, static_cast<double>(c.size()) + 2);
+    }
+    parameters += static_cast<double>(v.path.size()) + 4 + text;
+    csv += text + 1;
+  }
+  for (const MetricInfo& m : spec.metrics) {
+    metrics += static_cast<double>(m.name.size()) + 4 + 24;
+    csv += 25;
+  }
+  if (spec.objective) csv += 25;
+  return static_cast<double>(sizeof(EvaluationRow)) + 2 * 32 + parameters + metrics + 2 * csv;
+}
+
+// A sweep holds: the traces and the rows of the chunks its threads simulate;
+// the design's state (DesignStateBytes: kilobytes for grid, sobol and random,
+// 4 B per variable per point for lhs: the design itself is never materialised);
+// a resumed run's stored point indices (8 B each, read once); and, at the end,
+// every stored row read back for points.csv and the summary (the part of
+// sweep_command.cc below "Everything below reads the catalogue").
+RunEstimate SweepEstimate(const SweepSpec& spec, const Study& study, int jobs) {
+  RunEstimate e;
+  const double points = static_cast<double>(DesignPointCount(spec.design, spec.variables));
+  e.simulations = points * (spec.objective ? 2 : 1);
+  const double row = SweepRowBytes(spec);
+  const double in_flight = std::min(points, static_cast<double>(spec.chunk)) * (sizeof(SimulationConfig) + row);
+  e.bytes = jobs * (TraceBytes(study.config) + in_flight) + DesignStateBytes(spec.design, spec.variables) +
+            8 * points + points * row;
+  return e;
+}
+
 // Whole counts in full up to 10^12 ("50000"), beyond that as 1.23e+15.
 std::string Count(double n) {
   if (n >= 1e12) return SignificantText(n, 3);
@@ -157,14 +199,7 @@ RunEstimate EstimateRun(const Study& study, int jobs) {
                          (spec.population.generations + 1) * spec.tune.scenarios.size();
       break;
     }
-    case StudyKind::kSweep: {
-      const SweepSpec spec = ReadSweepSpec(study);
-      const double points = static_cast<double>(DesignPointCount(spec.design, spec.variables));
-      e.simulations = points * (spec.objective ? 2 : 1);
-      e.bytes = jobs * TraceBytes(study.config) +
-                points * (64.0 + 8.0 * static_cast<double>(spec.variables.size() + spec.metrics.size() + 2));
-      break;
-    }
+    case StudyKind::kSweep: e = SweepEstimate(ReadSweepSpec(study), study, jobs); break;
     case StudyKind::kFrequency: e = FrequencyEstimate(ReadFrequencySpec(study), study.config); break;
     case StudyKind::kFit: {
       const FitSpec spec = ReadFitSpec(study);

@@ -1,6 +1,7 @@
 #include "app/sweep_command.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <mutex>
 #include <optional>
@@ -171,14 +172,31 @@ bool RoadVaries(const SweepSpec& spec) {
 }
 
 // Refuses bad points before running any (Nyquist, bands): bad input, not a
-// failed run. Walks the design in order without keeping its points.
-void CheckSweepPoints(const Study& study, const SweepSpec& spec, const DesignGenerator& design) {
-  design.ForEach(0, design.size(), [&](long i, const std::vector<double>& u) {
-    if (auto conflict = FindKeyConflict(PointConfig(study.config, spec.variables, u), study.psd))
-      throw StudyError(study.source.string() + ": sweep point " + std::to_string(i) + " " +
-                       PointParametersJson(spec.variables, u) + ": " + conflict->key + " = " +
-                       FormatNumber(conflict->value) + ": " + conflict->requirement);
+// failed run. Walks the design in blocks on the run's threads without keeping
+// its points (~1.2 us a point on one thread, most of it PointConfig's key
+// lookups) and names the lowest bad index, whatever the thread count. Ctrl-C
+// stops the walk: the run then computes nothing and ends interrupted.
+void CheckSweepPoints(const Study& study, const SweepSpec& spec, const DesignGenerator& design,
+                      const RunContext& ctx) {
+  constexpr long kBlock = 65536;
+  const long n = design.size();
+  std::atomic<long> first_bad{n};
+  ParallelFor((n + kBlock - 1) / kBlock, ctx.jobs, [&](long b) {
+    if (ctx.Interrupted() || b * kBlock > first_bad.load()) return;
+    bool found = false;
+    design.ForEach(b * kBlock, std::min(n, (b + 1) * kBlock), [&](long i, const std::vector<double>& u) {
+      if (found || !FindKeyConflict(PointConfig(study.config, spec.variables, u), study.psd)) return;
+      found = true;
+      for (long seen = first_bad.load(); i < seen && !first_bad.compare_exchange_weak(seen, i);) {}
+    });
   });
+  if (first_bad.load() == n) return;
+  const long i = first_bad.load();
+  const std::vector<double> u = design.Point(i);
+  const auto conflict = FindKeyConflict(PointConfig(study.config, spec.variables, u), study.psd);
+  throw StudyError(study.source.string() + ": sweep point " + std::to_string(i) + " " +
+                   PointParametersJson(spec.variables, u) + ": " + conflict->key + " = " +
+                   FormatNumber(conflict->value) + ": " + conflict->requirement);
 }
 
 }  // namespace
@@ -237,7 +255,7 @@ json RunSweep(const Study& study, const RunContext& ctx, Catalog& catalog, long 
   if (ctx.seed) spec.design.seed = *ctx.seed;
   const DesignGenerator design(spec.design, spec.variables);
   const long n = design.size();
-  CheckSweepPoints(study, spec, design);
+  CheckSweepPoints(study, spec, design, ctx);
 
   const MissingPoints missing(n, catalog.PointIndices(run), spec.chunk);
   Progress progress("sweep " + study.meta.name, missing.count(), ctx.quiet, ctx.interrupted);
