@@ -118,6 +118,16 @@ TEST_F(CommandLine, ValidatePrintsTheRunsSize) {
       << r.output;
 }
 
+TEST_F(CommandLine, AMemoryLimitMustBeASizeAboveZero) {
+  const fs::path study = Write("m.toml", "[study]\nname = \"m\"\n" + kShort);
+  for (const char* bad : {"-5MB", "0", "+3"}) {
+    const auto r = Afcis(std::string("validate ") + study.string() + " --max-memory " + bad);
+    EXPECT_EQ(r.status, 2) << bad << ": " << r.output;
+    EXPECT_NE(r.output.find("afcis: error: --max-memory: must be a size above 0"), std::string::npos) << r.output;
+  }
+  EXPECT_NE(Afcis("validate " + study.string() + " --max-memory 2GiB").output.find("(limit 2 GiB)"), std::string::npos);
+}
+
 TEST_F(CommandLine, AFrequencyStudyIsEstimatedByItsSineRecords) {
   // The sine roads stream into accumulators (no trace held); each record is
   // 1 s settle + whole periods of at least 2 s: at 1 Hz 2 periods = 2000

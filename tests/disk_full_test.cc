@@ -8,7 +8,8 @@
 //      PRAGMA integrity_check, and once the filler is gone `--resume` ends with
 //      all points, the same points.csv as an unbroken run;
 //  (b) `afcis list` reads the full disk's catalogue (after that failure, and
-//      after a clean close, when SQLite would have to create its -shm index);
+//      after a clean close, when SQLite would have to create its -shm index),
+//      and a copy of it on a read-only mount;
 //  (c) run-folder files hitting ENOSPC (traces.csv, summary.json, report.md,
 //      ...): exit 1 (README: "1 a failed ... run"; 2, nothing written, when the
 //      catalogue cannot be opened or run.lock not written), the message names
@@ -305,6 +306,24 @@ TEST_F(DiskFull, CatalogueCommitSaysNoSpaceListStillWorksAndResumeLosesNothing) 
   ASSERT_EQ(static_cast<long>(idx.size()), kSweepPoints);
   for (long i = 0; i < kSweepPoints; ++i) ASSERT_EQ(idx[i], i);
   EXPECT_EQ(Slurp(tmpfs.View(run_dir / "points.csv")), Slurp(dir_ / "ref_run/points.csv"));
+
+  // (b) on a read-only filesystem (a results tree on a read-only mount or
+  // copied without write permission): no -shm index can be made at all.
+  // A copy of the catalogue file alone (as `cp` of a cleanly closed one): no
+  // -wal, and no -shm that a reader could map.
+  const fs::path copy = mount_ / "copy";
+  fs::create_directories(tmpfs.View(copy));
+  fs::copy_file(tmpfs.View(catalog_file), tmpfs.View(copy / "catalog.sqlite"));
+  const CliRun remount = tmpfs.InNamespace([&] {
+    if (::mount(nullptr, mount_.c_str(), nullptr, MS_REMOUNT | MS_RDONLY, nullptr) != 0) {
+      std::perror("remount read-only");
+      _exit(1);
+    }
+  });
+  ASSERT_EQ(remount.status, 0) << remount.output;
+  const CliRun read_only_list = tmpfs.Afcis({"list", "--results", copy.string()});
+  EXPECT_EQ(read_only_list.status, 0) << read_only_list.output;
+  EXPECT_TRUE(Contains(read_only_list.output, " 400 ")) << read_only_list.output;
 }
 
 // The file a failed run says it had no space for: a run-folder file (through

@@ -106,5 +106,25 @@ TEST(RunStatus, SigintStopsACompareWithItsOwnStatus) {
   fs::remove_all(dir);
 }
 
+TEST(RunStatus, SigintWhileACompareWritesItsTracesStopsAtTheNextVariant) {
+  const fs::path dir = FreshDir("sigint_compare_write");
+  std::ofstream(dir / "c.toml") << "[study]\nname = \"long_compare\"\nkind = \"compare\"\n[simulation]\n"
+                                   "duration = 60.0\n[[variants]]\nname = \"AFC\"\n[[variants]]\nname = \"ZV\"\n"
+                                   "\"shaper.type\" = \"zv\"\n[[variants]]\nname = \"ZVD\"\n\"shaper.type\" = \"zvd\"\n"
+                                   "[[variants]]\nname = \"ZVDD\"\n\"shaper.type\" = \"zvdd\"\n";
+  // Five traces of 60001 rows (about 20 MB each), then the PSD and two plots:
+  // the signal comes as the first trace appears.
+  const int status = cli_test::RunAndSignalWhen(
+      {"run", (dir / "c.toml").string(), "--jobs", "2", "--out", (dir / "o").string(), "--results",
+       (dir / "r").string()},
+      [&] { return fs::exists(dir / "o/variants/0-passive/traces.csv"); }, SIGINT);
+  EXPECT_EQ(status, 130);
+  EXPECT_EQ(Summary(dir / "o")["status"], "interrupted");
+  EXPECT_FALSE(fs::exists(dir / "o/psd.csv"));  // it did not go on to the PSD and the plots
+  EXPECT_FALSE(fs::exists(dir / "o/signals.png"));
+  EXPECT_NE(cli_test::Slurp(dir / "o/report.md").find("Interrupted"), std::string::npos);
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace afcis

@@ -6,7 +6,9 @@
 #include <cmath>
 #include <exception>
 #include <memory>
+#include <mutex>
 #include <numeric>
+#include <optional>
 #include <random>
 #include <stdexcept>
 
@@ -222,6 +224,25 @@ bool NativeConstraints(const SearchProblem& problem, const SearchSettings& setti
   return problem.constraint_count > 0 && SupportsInequalityConstraints(settings.algorithm);
 }
 
+// The Latin hypercube of starts 1..starts-1, made once per search and shared by
+// its starts (each start used to make the whole of it: quadratic in starts).
+std::shared_ptr<const std::vector<std::vector<double>>> StartDesign(int count, int dim, std::uint64_t seed) {
+  struct Key {
+    int count, dim;
+    std::uint64_t seed;
+    bool operator==(const Key&) const = default;
+  };
+  static std::mutex mutex;
+  static std::optional<Key> key;
+  static std::shared_ptr<const std::vector<std::vector<double>>> design;
+  std::lock_guard lock(mutex);
+  if (!key || !(*key == Key{count, dim, seed})) {
+    design = std::make_shared<const std::vector<std::vector<double>>>(LatinHypercube(count, dim, seed));
+    key = Key{count, dim, seed};
+  }
+  return design;
+}
+
 }  // namespace
 
 StartRun RunStart(const SearchProblem& problem, const std::vector<SearchVariable>& variables,
@@ -234,7 +255,7 @@ StartRun RunStart(const SearchProblem& problem, const std::vector<SearchVariable
   if (s == 0) {
     for (const SearchVariable& v : variables) u0.push_back(ToU(v, v.initial));
   } else {
-    u0 = LatinHypercube(settings.starts - 1, static_cast<int>(n), settings.seed)[s - 1];
+    u0 = StartDesign(settings.starts - 1, static_cast<int>(n), settings.seed)->at(s - 1);
   }
 
   StartContext c;

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "base/interrupted.h"
 #include "results/atomic_file.h"
 #include "results/controller_json.h"
 #include "results/gnuplot.h"
@@ -124,6 +125,7 @@ nlohmann::json RunCompare(const Study& study, const RunContext& ctx, Catalog& ca
   Progress progress("compare " + study.meta.name, static_cast<long>(variants.size()), ctx.quiet, ctx.interrupted);
   std::atomic<long> done{0};
   ParallelFor(static_cast<long>(variants.size()), ctx.jobs, [&](long i) {
+    if (ctx.Interrupted()) return;
     VariantRun& v = variants[i];
     v.run = SimulateTrace(v.study.config);
     v.metrics = TraceMetricsOf(v.study, v.run.trace);
@@ -131,10 +133,17 @@ nlohmann::json RunCompare(const Study& study, const RunContext& ctx, Catalog& ca
   });
   progress.Finish();
 
+  // A comparison is all its variants or nothing: stopped before they are all
+  // simulated and written, it keeps nothing (and stops at the next variant).
+  auto stop_if_interrupted = [&](const char* when) {
+    if (ctx.Interrupted()) throw Interrupted(std::string("compare: stopped ") + when);
+  };
+  stop_if_interrupted("before every variant was simulated");
   const fs::path dir = ctx.run_dir;
   std::vector<TraceSeries> series;
   std::vector<EvaluationRow> rows;
   for (std::size_t i = 0; i < variants.size(); ++i) {
+    stop_if_interrupted("while writing the traces");
     VariantRun& v = variants[i];
     v.dir = "variants/" + Slug(i, v.name);
     fs::create_directories(dir / v.dir);

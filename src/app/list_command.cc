@@ -46,12 +46,16 @@ int RunList(const fs::path& results_root, const std::string& study_glob) {
                      (fs::is_directory(results_root, ec) ? "holds no catalog.sqlite (no run was made there)"
                                                          : "no such folder"));
   const Catalog catalog(file, CatalogAccess::kReadOnly);
-  std::printf("%-34s %-28s %-9s %-12s %8s %12s %-21s %s\n", "run", "study", "kind", "status", "evals", "best",
+  std::printf("%-34s %-28s %-9s %-12s %8s %12s %-21s %s\n", "run", "study", "kind", "status", "evals", "best J",
               "started (UTC)", "directory");
   for (const RunRow& r : catalog.ListRuns()) {
     if (!study_glob.empty() && ::fnmatch(study_glob.c_str(), r.study.c_str(), 0) != 0) continue;
     const fs::path dir = RunDirOf(results_root, r.run_dir);
-    const std::string best = std::isnan(r.best_objective) ? "-" : SignificantText(r.best_objective, 6);
+    // The objective J of a tune or a sweep with [objective]; the other kinds
+    // store a metric there (compare: RMS acceleration), not an objective.
+    const bool has_objective = r.kind == "tune" || r.kind == "sweep";
+    const std::string best =
+        !has_objective || std::isnan(r.best_objective) ? "-" : SignificantText(r.best_objective, 6);
     std::printf("%-34s %-28s %-9s %-12s %8s %12s %-21s %s\n", r.run_id.c_str(), r.study.c_str(), r.kind.c_str(),
                 StatusNow(r, dir).c_str(), EvaluationsText(r, dir).c_str(), best.c_str(), r.started.c_str(),
                 dir.c_str());

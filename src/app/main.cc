@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,7 @@
 #include "app/list_command.h"
 #include "app/pareto_command.h"
 #include "app/report_command.h"
+#include "base/interrupted.h"
 #include "app/run_command.h"
 #include "app/simulate_command.h"
 #include "app/simulated_study.h"
@@ -37,7 +39,7 @@ using afcis::Study;
 constexpr int kBadInput = 2;
 constexpr int kRunFailed = 1;
 
-std::atomic<bool> g_interrupted{false};
+std::atomic<bool>& g_interrupted = afcis::StopRequested();
 std::atomic<int> g_signal{0};
 
 // SIGINT (Ctrl-C) and SIGTERM (Slurm's time limit, `timeout`): stop cleanly,
@@ -88,7 +90,15 @@ CLI::Validator FiniteIn(double lower, double upper) {
 void AddMemoryOption(CLI::App* cmd, Options& o) {
   cmd->add_option("--max-memory", o.max_memory,
                   "Refuse a run estimated to need more memory than this (e.g. 16GiB; default: half the physical memory)")
-      ->transform(CLI::AsSizeValue(false));
+      ->transform(CLI::Validator(
+          [](std::string& text) -> std::string {
+            const std::size_t first = text.find_first_not_of(" \t");
+            const std::string bad = "must be a size above 0, e.g. 16GiB";
+            if (first == std::string::npos || text[first] == '-' || text[first] == '+') return bad;
+            if (std::string error = CLI::AsSizeValue(false)(text); !error.empty()) return error;
+            return text == "0" ? bad : std::string();
+          },
+          "SIZE > 0"));
 }
 
 void AddStudyOptions(CLI::App* cmd, Options& o) {

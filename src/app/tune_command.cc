@@ -110,7 +110,8 @@ nlohmann::json RunTune(const Study& study, const RunContext& ctx, Catalog& catal
   };
   auto on_start_done = [&](const StartRun& r) {
     std::lock_guard lock(mutex);
-    budget -= std::max(0L, spec.search.max_evals - static_cast<long>(r.history.size()));
+    // A start stopped by Ctrl-C gives back nothing: the last line says how far it got.
+    if (!ctx.Interrupted()) budget -= std::max(0L, spec.search.max_evals - static_cast<long>(r.history.size()));
     progress.Update(done, best, budget);
   };
   const auto start = std::chrono::steady_clock::now();

@@ -134,11 +134,12 @@ Catalog::Catalog(const std::filesystem::path& file, CatalogAccess access)
   db_.reset(OpenDatabase(file.string(), read_only ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE,
                          file));
   if (read_only) {
-    // A reader of a WAL file maps its -shm index, which takes disk space: on a
-    // full disk, a catalogue whose -wal is empty (closed cleanly) is read as
-    // the immutable file it then is. Otherwise the file as it is: nothing written.
+    // A reader of a WAL file maps its -shm index, which it must create or grow:
+    // on a full disk or in a read-only folder, a catalogue whose -wal is empty
+    // (closed cleanly) is read as the immutable file it then is. Otherwise the
+    // file as it is: nothing written.
     if (sqlite3_exec(db_.get(), "SELECT 1 FROM sqlite_master LIMIT 1", nullptr, nullptr, nullptr) != SQLITE_OK &&
-        NoSpace(db_.get()) && WalIsEmpty(file))
+        WalIsEmpty(file))
       db_.reset(OpenDatabase(ImmutableUri(file), SQLITE_OPEN_READONLY | SQLITE_OPEN_URI, file));
     return;
   }

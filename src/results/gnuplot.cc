@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "base/interrupted.h"
 #include "results/atomic_file.h"
 #include "results/child_process.h"
 
@@ -45,6 +46,11 @@ bool EndsLikeAPng(const std::filesystem::path& file) {
 }  // namespace
 
 bool RunGnuplot(const std::filesystem::path& dir, const std::string& script_name) {
+  if (StopRequested().load()) {
+    std::fprintf(stderr, "afcis: warning: interrupted: %s not drawn (`afcis report RUN_DIR` draws it)\n",
+                 (dir / script_name).c_str());
+    return false;
+  }
   // No shell: gnuplot gets the script name as its one argument, in `dir`.
   const auto result = RunProgram({"gnuplot", script_name}, dir, /*capture_output=*/false);
   // gnuplot exits 0 with a cut PNG when the disk fills: remove what it wrote

@@ -16,23 +16,15 @@ std::string Label(const ParetoReportInputs& in, std::size_t j) {
   return std::string(m.name) + (in.spec.normalise ? " / passive" : " (" + std::string(m.unit) + ")");
 }
 
-bool InsideReference(const ParetoReportInputs& in, const std::vector<double>& f) {
-  for (std::size_t j = 0; j < f.size(); ++j)
-    if (!(f[j] < in.reference[j])) return false;
-  return true;
-}
-
-// The plotted range of objective j, with a margin: the front points inside the
-// reference box (the whole front if none is), the knee, the passive car and the
-// reference point. Evaluations outside are clipped.
+// The plotted range of objective j, with a margin: every front point (the
+// front is what the plot is for, also beyond the reference box), the passive
+// car and the reference point. Other evaluations outside are clipped.
 std::pair<double, double> Range(const ParetoReportInputs& in, std::size_t j) {
-  bool any_inside = false;
-  for (std::size_t r : in.front) any_inside = any_inside || InsideReference(in, in.records[r].evaluation.value.objectives);
   double lo = std::min(in.passive[j], in.reference[j]), hi = std::max(in.passive[j], in.reference[j]);
-  for (std::size_t p = 0; p < in.front.size(); ++p) {
-    const std::vector<double>& f = in.records[in.front[p]].evaluation.value.objectives;
+  for (std::size_t r : in.front) {
+    const std::vector<double>& f = in.records[r].evaluation.value.objectives;
     lo = std::min(lo, f[j]);
-    if (!any_inside || InsideReference(in, f) || (in.knee && p == *in.knee)) hi = std::max(hi, f[j]);
+    hi = std::max(hi, f[j]);
   }
   const double pad = hi > lo ? 0.05 * (hi - lo) : std::max(std::abs(lo) * 0.1, 1e-12);
   return {lo - pad, hi + pad};

@@ -81,7 +81,7 @@ std::string ScenarioSections(const json& summary) {
   std::ostringstream md;
   md << "## Per scenario\n\nThe objective (" << summary.value("aggregate", "mean")
      << " over the scenarios) and the constraints (max over the scenarios) were measured on these roads. "
-     << "`afcis simulate <scenario>/initial.toml` and `<scenario>/tuned.toml` reproduce each table.\n\n";
+     << "`afcis simulate scenarios/<name>/initial.toml` and `scenarios/<name>/tuned.toml` reproduce each table.\n\n";
   const json& scenarios = summary["scenarios"];
   for (const json& s : scenarios) {
     const std::string dir = s.value("tuned_study", "");

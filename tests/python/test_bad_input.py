@@ -129,6 +129,8 @@ CATALOGUE = [
     ("fit trace with a NaN cell", FIT_HEAD, {"t.csv": TRACE_HEADER + trace_row("0", "0") + trace_row("0.001", "nan") + trace_row("0.002", "0")}, [], None),
     ("fit trace missing", FIT_HEAD, {}, [], None),
     ("compare baseline unknown", '[study]\nname = "hostile"\nkind = "compare"\n[compare]\nbaseline = "AFCIS"\n' + AFC_VARIANT, {}, [], None),
+    ("section another kind reads", SWEEP + KP_1_5.replace("tune", "sweep") + "[tune]\nmax_evals = 30\n", {}, [], None),
+    ("set into a section the kind ignores", HEAD, {}, ["tune.max_evals=30"], None),
     ("sweep over scenarios", SWEEP + KP_1_5.replace("tune", "sweep") + "[objective]\n" + SCENARIO, {}, [], None),
     ("scenario with an unknown key", TUNE + KP_1_5 + '[[objective.scenarios]]\nname = "x"\n"road.heigth" = 0.1\n', {}, [], None),
     ("sweep too large for memory", HEAD, {}, [], None),
