@@ -9,6 +9,8 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+# nlohmann::json's checks throw in every build (src/base/json_checks.h).
+add_compile_options("SHELL:-include ${CMAKE_CURRENT_SOURCE_DIR}/src/base/json_checks.h")
 
 option(AFCIS_NATIVE "Compile for this machine's CPU (-march=native, no FMA contraction)" OFF)
 option(AFCIS_BUILD_TESTS "Build the GoogleTest suite" ON)

@@ -122,6 +122,13 @@ TEST(ReportCommand, RefusesAFolderThatIsNotARunFolder) {
   EXPECT_EQ(linked.status, 2) << linked.output;
   EXPECT_NE(linked.output.find("not links to files elsewhere"), std::string::npos) << linked.output;
   EXPECT_FALSE(fs::exists(dir / "linked" / "report.md"));
+  // A summary.json edited so that what its report reads is gone: refused, nothing written.
+  fs::remove(dir / "linked" / "summary.json");
+  std::ofstream(dir / "linked" / "summary.json") << R"({"kind": "tune", "plot_scripts": [], "configuration": {}})";
+  const cli_test::CliRun edited = Afcis("report " + (dir / "linked").string());
+  EXPECT_EQ(edited.status, 2) << edited.output;
+  EXPECT_NE(edited.output.find("not a summary.json that `afcis run` wrote"), std::string::npos) << edited.output;
+  EXPECT_FALSE(fs::exists(dir / "linked" / "report.md"));
   std::ofstream(dir / "evil.gp") << "system('touch " + (dir / "PWNED").string() + "')\n";
   for (const std::string& target : {dir.string(), std::string("/"), (dir / "missing").string()}) {
     const cli_test::CliRun r = Afcis("report " + target);

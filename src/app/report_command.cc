@@ -38,7 +38,13 @@ int RunReport(const fs::path& run_dir, bool quiet) {
     throw StudyError(run_dir.string() +
                      ": not a run folder (a run folder holds the summary.json and study.toml "
                      "that `afcis run` wrote, as files of that folder, not links to files elsewhere)");
-  const std::optional<std::string> md = ReportMarkdownOf(summary, run_dir);
+  std::optional<std::string> md;
+  try {
+    md = ReportMarkdownOf(summary, run_dir);
+  } catch (const std::exception& e) {
+    throw StudyError(summary_file.string() + ": not a summary.json that `afcis run` wrote (" + e.what() +
+                     "): nothing rebuilt");
+  }
   if (md) WriteFileAtomically(run_dir / "report.md", *md);
   int drawn = 0, failed = 0;
   for (const ManifestScript& s : CheckPlotManifest(summary.value("plot_scripts", nlohmann::json()),

@@ -106,7 +106,7 @@ void WriteSensitivitySection(std::ostream& md, const PaperRun& run, const json& 
   const json& closed = result["closed_loop_rms_body_acc"];
   for (std::size_t e = 0; e < errors.size(); ++e) {
     std::vector<std::string> row{Sig(100 * errors[e], 3) + " %"};
-    for (const std::string& ty : kTypes) row.push_back(Sig(closed[ty][e].get<double>()));
+    for (const std::string& ty : kTypes) row.push_back(Sig(closed.at(ty).at(e).get<double>()));
     table.Row(row);
   }
   md << table.Render();
