@@ -26,6 +26,13 @@ bool NoSpace(sqlite3* db) {
          ((code == SQLITE_IOERR || code == SQLITE_CANTOPEN) && (err == ENOSPC || err == EDQUOT));
 }
 
+// What a reader gets when it cannot create or grow the -shm index: no space, or
+// a read-only folder or filesystem (SQLITE_CANTOPEN, SQLITE_READONLY).
+bool CannotMapIndex(sqlite3* db) {
+  const int code = sqlite3_errcode(db) & 0xff;
+  return NoSpace(db) || code == SQLITE_CANTOPEN || code == SQLITE_READONLY;
+}
+
 std::string ErrorOf(sqlite3* db) {
   if (NoSpace(db)) return std::string("no space left on device (") + sqlite3_db_filename(db, "main") + ")";
   return sqlite3_errmsg(db);
@@ -136,10 +143,12 @@ Catalog::Catalog(const std::filesystem::path& file, CatalogAccess access)
   if (read_only) {
     // A reader of a WAL file maps its -shm index, which it must create or grow:
     // on a full disk or in a read-only folder, a catalogue whose -wal is empty
-    // (closed cleanly) is read as the immutable file it then is. Otherwise the
-    // file as it is: nothing written.
+    // (closed cleanly) is read as the immutable file it then is. Only then: a
+    // probe that fails because a writer is busy (a live run) must not read the
+    // file as immutable, or it reads a stale catalogue. Otherwise the file as it
+    // is: nothing written.
     if (sqlite3_exec(db_.get(), "SELECT 1 FROM sqlite_master LIMIT 1", nullptr, nullptr, nullptr) != SQLITE_OK &&
-        WalIsEmpty(file))
+        CannotMapIndex(db_.get()) && WalIsEmpty(file))
       db_.reset(OpenDatabase(ImmutableUri(file), SQLITE_OPEN_READONLY | SQLITE_OPEN_URI, file));
     return;
   }
