@@ -27,13 +27,13 @@ using cli_test::FreshDir;
 using cli_test::Slurp;
 
 // 4 starts of ISRES (seeded per start) with a native constraint, each using
-// its whole budget: 4 x 700 evaluations of a 2 s bump.
+// its whole budget: 4 x 1200 evaluations of a 2 s bump.
 const std::string kTune =
     "[study]\nname = \"resume_tune\"\nkind = \"tune\"\n[vehicle]\ntyre_contact = \"unilateral\"\n"
     "[controller]\ntype = \"pd_afc\"\n[shaper]\ntype = \"zvdd\"\nfrequency = 1.32\ndamping = 0.21\n"
     "[road]\ntype = \"bump\"\nheight = 0.06\nstart = 0.1\n[simulation]\nduration = 2.0\n"
     "[[constraints]]\nmetric = \"max_susp_defl\"\nmax = 0.06\n"
-    "[tune]\nalgorithm = \"GN_ISRES\"\nmax_evals = 700\nstarts = 4\nseed = 5\n"
+    "[tune]\nalgorithm = \"GN_ISRES\"\nmax_evals = 1200\nstarts = 4\nseed = 5\n"
     "[[tune.variables]]\npath = \"controller.kp\"\nlower = 5000.0\nupper = 60000.0\nscale = \"log\"\n"
     "[[tune.variables]]\npath = \"shaper.frequency\"\nlower = 0.8\nupper = 2.5\n";
 
@@ -57,7 +57,7 @@ TEST(TuneResume, TwentyKillsEndWithTheFilesOfAnUnkilledRun) {
                 (dir / "ref_run").string()), 0);
   const std::string history = Slurp(dir / "ref_run/history.csv");
   const long total = Lines(history) - 1;
-  ASSERT_EQ(total, 4 * 700);
+  ASSERT_EQ(total, 4 * 1200);
 
   // Each kill after a seeded random number of further committed evaluations:
   // rows reach the catalogue in batches, so a kill also loses the evaluations
@@ -69,7 +69,10 @@ TEST(TuneResume, TwentyKillsEndWithTheFilesOfAnUnkilledRun) {
   int kills = 0;
   for (int k = 0; k < 20; ++k) {
     const long stored = cli_test::StoredEvaluations(catalog, "resume_tune");
-    const long step = std::max(1L, (total - stored) / (22 - k));
+    // Every kill lands while the search still has three batches (192 evaluations)
+    // to make: a target in the last batch raced the run's end on a loaded
+    // machine (the run finished before the poll saw its last commit).
+    const long step = std::max(1L, (total - 192 - stored) / (22 - k));
     const long target = stored + std::uniform_int_distribution<long>(1, step)(rng);
     std::vector<std::string> args = base;
     if (k > 0) args.push_back("--resume");
@@ -114,7 +117,7 @@ void CutShort(const fs::path& catalog) {
 TEST(TuneResume, ACutShortCatalogueResumesOnThreadsAndOnRanks) {
   const fs::path dir = FreshDir("tune_resume_ranks");
   std::string study_text = kTune;
-  const std::string budget = "max_evals = 700\nstarts = 4";
+  const std::string budget = "max_evals = 1200\nstarts = 4";
   study_text.replace(study_text.find(budget), budget.size(), "max_evals = 20\nstarts = 3");
   const fs::path study = Write(dir, "tune.toml", study_text);
   ASSERT_EQ(RunCli(study.string() + " --jobs 1 --results " + (dir / "ref").string() + " --out " +

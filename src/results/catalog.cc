@@ -1,6 +1,8 @@
 #include "results/catalog.h"
 
 #include <sqlite3.h>
+#include <sys/statvfs.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <chrono>
@@ -26,11 +28,15 @@ bool NoSpace(sqlite3* db) {
          ((code == SQLITE_IOERR || code == SQLITE_CANTOPEN) && (err == ENOSPC || err == EDQUOT));
 }
 
-// What a reader gets when it cannot create or grow the -shm index: no space, or
-// a read-only folder or filesystem (SQLITE_CANTOPEN, SQLITE_READONLY).
-bool CannotMapIndex(sqlite3* db) {
-  const int code = sqlite3_errcode(db) & 0xff;
-  return NoSpace(db) || code == SQLITE_CANTOPEN || code == SQLITE_READONLY;
+// A reader that cannot create or grow the -shm index: no space, or a folder it
+// cannot write (a read-only filesystem or permissions). A live run's folder is
+// writable, so a reader there never takes the immutable path (it would read a
+// stale catalogue).
+bool CannotMapIndex(sqlite3* db, const std::filesystem::path& file) {
+  if (NoSpace(db)) return true;
+  const std::string folder = std::filesystem::absolute(file).parent_path().string();
+  struct statvfs fs {};
+  return (::statvfs(folder.c_str(), &fs) == 0 && (fs.f_flag & ST_RDONLY)) || ::access(folder.c_str(), W_OK) != 0;
 }
 
 std::string ErrorOf(sqlite3* db) {
@@ -148,7 +154,7 @@ Catalog::Catalog(const std::filesystem::path& file, CatalogAccess access)
     // file as immutable, or it reads a stale catalogue. Otherwise the file as it
     // is: nothing written.
     if (sqlite3_exec(db_.get(), "SELECT 1 FROM sqlite_master LIMIT 1", nullptr, nullptr, nullptr) != SQLITE_OK &&
-        CannotMapIndex(db_.get()) && WalIsEmpty(file))
+        CannotMapIndex(db_.get(), file) && WalIsEmpty(file))
       db_.reset(OpenDatabase(ImmutableUri(file), SQLITE_OPEN_READONLY | SQLITE_OPEN_URI, file));
     return;
   }
