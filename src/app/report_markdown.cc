@@ -20,8 +20,7 @@ using json = nlohmann::json;
 std::string Title(const json& summary) {
   const json& study = summary["configuration"]["study"];
   std::string md = "# " + study.value("name", "") + "\n\n";
-  if (!study.value("description", "").empty()) md += MarkdownText(study.value("description", "")) + "\n\n";
-  return md;
+  return md + DescriptionMarkdown(summary);
 }
 
 // One simulation: its outcome; the metrics are in summary.json.

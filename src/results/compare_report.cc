@@ -18,7 +18,7 @@ std::string CompareReportMarkdown(const json& summary) {
   const std::string baseline = summary.value("baseline", "");
   std::ostringstream md;
   md << "# " << study.value("name", "") << ": comparison\n\n";
-  if (!study.value("description", "").empty()) md << MarkdownText(study.value("description", "")) << "\n\n";
+  md << DescriptionMarkdown(summary);
   md << "Variants on the same road (" << config["road"].value("type", "")
      << "), baseline for the PSD reduction: **" << baseline << "**. PSD of `" << summary.value("psd_signal", "")
      << "`, peak in " << Sig(JsonNumber(band, "psd_band_low")) << "-" << Sig(JsonNumber(band, "psd_band_high"))

@@ -143,7 +143,7 @@ std::string FitReportMarkdown(const nlohmann::json& summary) {
   const std::string mode = summary.value("mode", "");
   std::ostringstream md;
   md << "# Fit: " << study.value("name", "") << "\n\n";
-  if (!study.value("description", "").empty()) md << MarkdownText(study.value("description", "")) << "\n\n";
+  md << DescriptionMarkdown(summary);
   md << "Mode **" << mode << "**"
      << (mode == "actuator" ? " (pressure and spool equations driven by the measured current and piston velocity)"
                             : " (the closed loop re-simulated with RK4 from each trace's study)")

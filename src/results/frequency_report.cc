@@ -224,7 +224,7 @@ std::string FrequencyReportMarkdown(const json& summary) {
   const json& f = summary["frequencies"];
   std::ostringstream md;
   md << "# " << study.value("name", "") << ": frequency response\n\n";
-  if (!study.value("description", "").empty()) md << MarkdownText(study.value("description", "")) << "\n\n";
+  md << DescriptionMarkdown(summary);
   md << "Method `" << summary.value("method", "") << "`: " << f.value("count", 0L)
      << " log-spaced frequencies from " << FormatNumber(JsonNumber(f, "low_hz")) << " to "
      << FormatNumber(JsonNumber(f, "high_hz")) << " Hz. ";

@@ -185,7 +185,7 @@ std::string ParetoReportMarkdown(const json& summary) {
   const std::string method = summary.value("method", "");
   std::ostringstream md;
   md << "# " << study.value("name", "") << ": Pareto front\n\n";
-  if (!study.value("description", "").empty()) md << MarkdownText(study.value("description", "")) << "\n\n";
+  md << DescriptionMarkdown(summary);
   md << "Objectives (minimised" << (summary.value("normalise", false) ? ", each divided by the passive car's" : "")
      << "): ";
   for (std::size_t j = 0; j < objectives.size(); ++j) md << (j ? ", " : "") << "`" << objectives[j] << "`";

@@ -27,6 +27,13 @@ std::string MarkdownText(std::string_view text) {
   return out;
 }
 
+std::string DescriptionMarkdown(const nlohmann::json& summary) {
+  const auto config = summary.find("configuration");
+  if (config == summary.end() || !config->contains("study")) return "";
+  const std::string text = (*config)["study"].value("description", "");
+  return text.empty() ? "" : MarkdownText(text) + "\n\n";
+}
+
 MarkdownTable::MarkdownTable(std::vector<std::string> header) : header_(std::move(header)) {}
 
 void MarkdownTable::Row(std::vector<std::string> cells) { rows_.push_back(std::move(cells)); }

@@ -3,6 +3,8 @@
 // cell becomes a space: a cell never ends its row).
 #pragma once
 
+#include <nlohmann/json.hpp>
+
 #include <string>
 #include <string_view>
 #include <vector>
@@ -17,6 +19,10 @@ std::string Sig(double value, int digits = 4);
 // # = - + * > escaped at its start (no headings, rules, lists or quotes); CR
 // dropped. Line ends stay (a description may have paragraphs).
 std::string MarkdownText(std::string_view text);
+
+// The study's description from a run's summary.json ("configuration" "study"),
+// as MarkdownText and a paragraph; "" when it has none.
+std::string DescriptionMarkdown(const nlohmann::json& summary);
 
 class MarkdownTable {
  public:

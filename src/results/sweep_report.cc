@@ -51,7 +51,7 @@ std::string SweepReportMarkdown(const json& summary) {
   const std::string ranked = summary.value("ranked_by", "");
   const bool complete = summary.value("complete", false);
   std::ostringstream md;
-  md << "# " << study.value("name", "") << ": sweep\n\n" << MarkdownText(study.value("description", "")) << "\n\n"
+  md << "# " << study.value("name", "") << ": sweep\n\n" << DescriptionMarkdown(summary)
      << summary.value("method", "") << " design, " << summary.value("points", 0L) << " points ("
      << summary.value("points_stored", 0L) << " stored, " << summary.value("points_this_run", 0L)
      << " computed by this invocation in " << Sig(JsonNumber(summary, "sweep_time_s"), 3) << " s, "

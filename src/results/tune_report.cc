@@ -239,7 +239,7 @@ std::string TuneReportMarkdown(const json& summary) {
   const json& best = summary["best"];
   std::ostringstream md;
   md << "# " << study.value("name", "") << ": tuning\n\n";
-  if (!study.value("description", "").empty()) md << MarkdownText(study.value("description", "")) << "\n\n";
+  md << DescriptionMarkdown(summary);
   const long restored = summary.value("evaluations_restored", 0L);
   md << "NLopt `" << summary.value("algorithm", "") << "`, " << summary.value("evaluations", 0L)
      << " evaluations over " << summary.value("starts_requested", 0L) << " start(s) ("
