@@ -17,6 +17,12 @@ bool SharesScenarioRoad(const SimulationConfig& candidate, const SimulationConfi
          candidate.simulation.integrator == scenario.simulation.integrator;
 }
 
+bool UsesMetric(const ObjectiveSpec& spec, std::string_view name) {
+  return std::any_of(spec.terms.begin(), spec.terms.end(), [&](const WeightedMetric& t) { return t.metric.name == name; }) ||
+         std::any_of(spec.constraints.begin(), spec.constraints.end(),
+                     [&](const MetricConstraint& c) { return c.metric.name == name; });
+}
+
 }  // namespace
 
 CompositeObjective::CompositeObjective(ObjectiveSpec spec, std::vector<Scenario> scenarios,
@@ -24,6 +30,10 @@ CompositeObjective::CompositeObjective(ObjectiveSpec spec, std::vector<Scenario>
     : spec_(std::move(spec)), scenarios_(std::move(scenarios)), psd_(psd) {
   if (scenarios_.empty()) throw std::invalid_argument("objective: no scenario");
   for (const Scenario& s : scenarios_) {
+    if (!IsTransientRoad(s.config.road.type) && UsesMetric(spec_, "settling_time"))
+      throw std::invalid_argument(std::string("objective: settling_time is defined on transient roads only (bump, "
+                                              "step, csv); scenario '") + s.name + "' runs on a " +
+                                  RoadTypeName(s.config.road.type) + " road, which never settles");
     roads_.push_back(MakeSimulationRoad(s.config));
     SimulationConfig passive = s.config;
     passive.controller.type = ControllerType::kPassive;

@@ -9,6 +9,8 @@
 // Constraints metric <= max hold in every scenario: the constraint value is
 //   g = (max_s metric(s) - max) / |max|   (<= 0 feasible; scaled by |max| when max != 0).
 // A diverged simulation gives J = divergence_penalty and g = +1 (infeasible).
+// settling_time, defined on transient roads only, is refused (std::invalid_argument)
+// as a term or a constraint when a scenario runs on a sine or ISO road.
 #pragma once
 
 #include <string>

@@ -26,6 +26,7 @@ struct MetricContext {
   double deflection_limit = 0.06;    // m
   bool unilateral = false;           // tyre contact may be lost
   double final_reference = 0.0;      // r_end, m: reference at the last sample
+  bool settling_defined = true;      // transient road (IsTransientRoad); else settling_time is NaN
   PsdOptions psd;
 };
 
@@ -40,7 +41,7 @@ struct Metrics {
   double rms_tyre_defl = 0;        // m
   double max_tyre_load_ratio = 0;  // -
   double contact_loss_time = 0;    // -
-  double settling_time = 0;        // s
+  double settling_time = 0;        // s; NaN (not reported) unless the road is transient
   double rms_current = 0;          // A
   double peak_force = 0;           // N
   double mode_psd_db = 0;          // dB re 1 unit^2/Hz

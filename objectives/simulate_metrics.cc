@@ -16,6 +16,7 @@ MetricContext MakeMetricContext(const SimulationConfig& config, const PsdOptions
   ctx.deflection_limit = config.vehicle.deflection_limit;
   ctx.unilateral = config.vehicle.tyre_contact == TyreContact::kUnilateral;
   ctx.final_reference = final_reference;
+  ctx.settling_defined = IsTransientRoad(config.road.type);
   ctx.psd = psd;
   return ctx;
 }

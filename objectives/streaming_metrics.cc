@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <numbers>
@@ -81,6 +82,7 @@ Metrics StreamingMetrics::Finish() const {
   sums_.FinishInto(m, added_, ctx_);
 
   const double threshold = kSettlingFraction * sums_.max_error;
+  if (!ctx_.settling_defined) m.settling_time = std::numeric_limits<double>::quiet_NaN();
   for (auto it = settling_.rbegin(); it != settling_.rend(); ++it) {
     if (it->error > threshold) {
       m.settling_time = it->time;

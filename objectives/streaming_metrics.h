@@ -97,7 +97,7 @@ inline void StreamingMetrics::Add(const TraceRow<double>& row) {
   sums_.Add(row, wk_.Step(row.body_acc_mps2), ctx_);
 
   const double error = std::abs(row.body_disp_m - ctx_.final_reference);
-  if (error > kSettlingFraction * sums_.max_error) {
+  if (ctx_.settling_defined && error > kSettlingFraction * sums_.max_error) {
     while (!settling_.empty() && settling_.back().error <= error) settling_.pop_back();
     settling_.push_back({row.time_s, error});  // within the reserved capacity
   }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -30,7 +31,8 @@ Metrics ComputeMetrics(const Trace<double>& trace, const MetricContext& ctx) {
 
   // Second pass: the threshold depends on the maximum over the whole trace.
   const double threshold = kSettlingFraction * sums.max_error;
-  for (std::size_t k = trace.size(); k-- > 0;) {
+  if (!ctx.settling_defined) m.settling_time = std::numeric_limits<double>::quiet_NaN();
+  for (std::size_t k = ctx.settling_defined ? trace.size() : 0; k-- > 0;) {
     if (std::abs(trace[k].body_disp_m - ctx.final_reference) > threshold) {
       m.settling_time = trace[k].time_s;
       break;

@@ -7,7 +7,8 @@
 //   contact_loss_time = fraction of rows with kt (zr - zu) <= -static_load
 //                       (the unilateral bound; 0 for a bilateral tyre)
 //   settling_time = time of the last row with |zs - r_end| > 0.02 max |zs - r_end|,
-//                   0 when no row exceeds (for example a trace at rest)
+//                   0 when no row exceeds (for example a trace at rest); NaN (not
+//                   reported) when !ctx.settling_defined: a sine or ISO road never ends
 // An empty trace gives all zeros.
 #pragma once
 

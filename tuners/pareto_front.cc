@@ -111,4 +111,15 @@ std::size_t Knee(const std::vector<std::vector<double>>& front) {
   return best;
 }
 
+std::size_t KneeBeating(const std::vector<std::vector<double>>& front, const std::vector<double>& baseline) {
+  std::vector<std::vector<double>> better;
+  std::vector<std::size_t> index;
+  for (std::size_t i = 0; i < front.size(); ++i)
+    if (Dominates(front[i], baseline)) {
+      better.push_back(front[i]);
+      index.push_back(i);
+    }
+  return better.empty() ? Knee(front) : index[Knee(better)];
+}
+
 }  // namespace afcis

@@ -33,4 +33,10 @@ double Hypervolume(const std::vector<std::vector<double>>& points, const std::ve
 // least one point); ties go to the lower index.
 std::size_t Knee(const std::vector<std::vector<double>>& front);
 
+// The knee chosen among the front points that dominate `baseline` (the
+// passive car's objectives): Knee of that subset, as an index into `front`;
+// Knee(front) when no point dominates it. A design worse than doing nothing
+// is no compromise to recommend.
+std::size_t KneeBeating(const std::vector<std::vector<double>>& front, const std::vector<double>& baseline);
+
 }  // namespace afcis

@@ -51,8 +51,9 @@ class Result:
         """Column name (time_s, road_m, body_disp_m, ..., tyre_defl_m) -> a read-only
         float64 view of the C++ trace (one row per control sample; no copy)."""
     @property
-    def metrics(self) -> dict[str, float]:
-        """The docs/model.md section-7 metrics (units: summary.json's metric_units)."""
+    def metrics(self) -> dict[str, float | None]:
+        """The docs/model.md section-7 metrics (units: summary.json's metric_units);
+        settling_time is None on a sine or iso8608 road (defined on bump, step and csv roads only)."""
     @property
     def diverged(self) -> bool: ...
     @property

@@ -10,6 +10,7 @@
 #include <pybind11/stl.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <memory>
 
@@ -36,7 +37,11 @@ struct PyResult {
 
 py::dict MetricsDict(const Metrics& m) {
   py::dict d;
-  for (const MetricInfo& info : kMetricTable) d[py::str(std::string(info.name))] = m.*info.member;
+  // None where a metric is not reported (settling_time on a sine or ISO road), as summary.json's null.
+  for (const MetricInfo& info : kMetricTable) {
+    const double value = m.*info.member;
+    d[py::str(std::string(info.name))] = std::isnan(value) ? py::object(py::none()) : py::object(py::float_(value));
+  }
   return d;
 }
 

@@ -202,7 +202,7 @@ json RunPareto(const Study& study, const RunContext& ctx, Catalog& catalog, long
   in.front = FrontOf(in.records);
   std::vector<std::vector<double>> front_points;
   for (std::size_t r : in.front) front_points.push_back(in.records[r].evaluation.value.objectives);
-  if (!front_points.empty()) in.knee = Knee(front_points);
+  if (!front_points.empty()) in.knee = KneeBeating(front_points, in.passive);
   in.hypervolume = Hypervolume(front_points, in.reference);
 
   const fs::path dir = ctx.run_dir;

@@ -70,7 +70,9 @@ MooValue ParetoProblem::ValueOf(const std::vector<ScenarioOutcome>& runs) const 
   for (const ScenarioOutcome& s : runs) {
     for (std::size_t m = 0; m < kMetricTable.size(); ++m) {
       const double value = s.metrics.*kMetricTable[m].member;
-      v.extras[m] = max ? std::max(v.extras[m], value) : v.extras[m] + value / runs.size();
+      // NaN (settling_time on a sine or ISO scenario) propagates: not defined over these scenarios.
+      v.extras[m] = max ? (std::isnan(value) || value > v.extras[m] ? value : v.extras[m])
+                        : v.extras[m] + value / runs.size();
     }
     if (s.outcome.diverged && std::isnan(diverged_at)) diverged_at = s.outcome.divergence_time;
   }

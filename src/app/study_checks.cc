@@ -173,6 +173,49 @@ std::string SimulationsText(const Study& study, const RunEstimate& e) {
   return Count(e.simulations) + " simulations of " + std::to_string(study.config.SampleCount() + 1) + " samples";
 }
 
+// The roads an objective is scored on: each scenario's, or a sweep's (its
+// road.type values if that is a variable), named for a message.
+std::vector<std::pair<std::string, RoadType>> ObjectiveRoads(const Study& study) {
+  std::vector<std::pair<std::string, RoadType>> roads;
+  auto scenarios = [&](const std::vector<NamedStudy>& list) {
+    for (const NamedStudy& s : list) roads.push_back({"scenario `" + s.name + "`", s.study.config.road.type});
+  };
+  if (study.meta.kind == StudyKind::kTune) scenarios(ReadTuneSpec(study).scenarios);
+  if (study.meta.kind == StudyKind::kPareto) scenarios(ReadParetoSpec(study).tune.scenarios);
+  if (study.meta.kind == StudyKind::kSweep && ReadSweepSpec(study).objective) {
+    roads.push_back({"the study's road", study.config.road.type});
+    for (const SweepVariable& v : ReadSweepSpec(study).variables)
+      for (const std::string& c : v.choices)
+        if (v.path == "road.type" && RoadTypeFromName(c)) roads.push_back({"the sweep's road.type \"" + c + "\"", *RoadTypeFromName(c)});
+  }
+  return roads;
+}
+
+// settling_time is defined on transient roads only (docs/model.md section 7):
+// as an objective or a constraint on a sine or ISO road it would be NaN at
+// every point, so it is refused where it is written.
+void CheckSettlingObjective(const Study& study) {
+  const auto roads = ObjectiveRoads(study);
+  const auto steady = std::find_if(roads.begin(), roads.end(), [](const auto& r) { return !IsTransientRoad(r.second); });
+  if (steady == roads.end()) return;
+  std::vector<std::string> paths{"objective.weights.settling_time"};
+  if (study.meta.kind == StudyKind::kPareto) paths = {"pareto.objectives"};
+  if (const toml::array* constraints = study.document["constraints"].as_array())
+    for (std::size_t i = 0; i < constraints->size(); ++i) paths.push_back("constraints[" + std::to_string(i) + "].metric");
+  for (const std::string& path : paths) {
+    const toml::node_view<const toml::node> node = study.document.at_path(path);
+    bool used = node.value<std::string>() == "settling_time" || path.starts_with("objective.weights");
+    if (const toml::array* a = node.as_array())
+      for (const toml::node& n : *a) used = used || n.value<std::string>() == "settling_time";
+    if (!node || !used) continue;
+    throw StudyError(NodeSubject(*node.node(), path, study.source.string()) +
+                     ": settling_time is defined on transient roads only (bump, step, csv), and " + steady->first +
+                     " runs on a " + RoadTypeName(steady->second) +
+                     " road, which never settles (the metric is not reported there): drop it from the "
+                     "objective and the constraints, or score it on a bump or step road");
+  }
+}
+
 }  // namespace
 
 RunEstimate EstimateRun(const Study& study, int jobs) {
@@ -228,6 +271,7 @@ void CheckStudyBeforeRun(const Study& study, int jobs, std::uint64_t memory_limi
   // EstimateRun reads (and so checks) every section of the kind.
   const RunEstimate e = EstimateRun(study, jobs);
   if (study.meta.kind == StudyKind::kFit) LoadFitTraces(study, ReadFitSpec(study));
+  CheckSettlingObjective(study);
   if (study.meta.kind == StudyKind::kSweep && study.document.at_path("objective.scenarios"))
     throw StudyError(NodeSubject(*study.document.at_path("objective.scenarios").node(), "objective.scenarios", file) +
                      ": a sweep evaluates each point on the study's own road; scenarios apply to "

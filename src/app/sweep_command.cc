@@ -126,7 +126,7 @@ std::string RankedName(const SweepSpec& spec) {
 double Ranked(const SweepSpec& spec, const EvaluationRow& row) {
   if (spec.objective) return row.objective;
   const json m = json::parse(row.metrics);
-  return m.value(std::string(spec.metrics.front().name), std::nan(""));
+  return JsonNumber(m, std::string(spec.metrics.front().name).c_str());  // null (not reported): NaN
 }
 
 // The unit of the ranked quantity: the objective is a number, a metric has its own.
@@ -290,7 +290,7 @@ json RunSweep(const Study& study, const RunContext& ctx, Catalog& catalog, long 
       const json& x = p[v.path];
       csv << "," << (x.is_string() ? x.get<std::string>() : Csv(x.get<double>()));
     }
-    for (const MetricInfo& info : spec.metrics) csv << "," << Csv(m.value(std::string(info.name), std::nan("")));
+    for (const MetricInfo& info : spec.metrics) csv << "," << Csv(JsonNumber(m, std::string(info.name).c_str()));
     if (spec.objective) csv << "," << Csv(r.objective);
     csv << "," << r.feasible << "," << r.diverged << "\n";
     diverged += r.diverged;

@@ -60,7 +60,7 @@ std::vector<RunWarning> TuneWarnings(const TuneReportInputs& in, std::size_t eva
   for (std::size_t i = 0; i < in.scenarios.size(); ++i) {
     const Study one = TunedStudy(in.spec.scenarios[i].study, in.spec, in.result.best_x);
     for (RunWarning& m : MetricWarnings("tuned, scenario `" + in.scenarios[i].name + "`", in.scenarios[i].tuned,
-                                        one.config))
+                                        one.config, &in.scenarios[i].initial))
       w.push_back(std::move(m));
   }
   for (RunWarning& d : DivergedWarnings(in.diverged, static_cast<long>(evaluations), "evaluations"))

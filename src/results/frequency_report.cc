@@ -85,6 +85,15 @@ json PeaksJson(const FrequencyVariantResult& v) {
   return peaks;
 }
 
+// The road fades in from rest (road.fade_in); the prediction is the stationary
+// road's, so the record should start after the fade.
+std::string FadeInText(double fade_in, double settle) {
+  if (!(fade_in > 0)) return "";
+  if (settle >= fade_in) return " (the road fades in from rest over its first " + Sig(fade_in) + " s, inside those)";
+  return " (**the road fades in from rest over its first " + Sig(fade_in) + " s, past the " + Sig(settle) +
+         " s discarded**: the simulated RMS includes part of the fade and reads low; raise frequency.settle)";
+}
+
 }  // namespace
 
 PeakGain LinearPeak(const std::vector<FrequencyPoint>& points, int output) {
@@ -214,6 +223,7 @@ json FrequencySummaryJson(const std::vector<FrequencyVariantResult>& variants, c
             {"band_high", iso.road.band_high},
             {"count", iso.road.count},
             {"seed", iso.road.seed},
+            {"fade_in_s", iso.road.fade_in},
             {"settle_s", iso.settle},
             {"duration_s", iso.duration}}}};
 }
@@ -269,7 +279,8 @@ std::string FrequencyReportMarkdown(const json& summary) {
      << "with the road's temporal PSD G(f) = Gd(f/v)/v; simulated: the nonlinear model on the road's "
      << "realisation (" << iso.value("count", 0L) << " sinusoids, seed " << iso.value("seed", 0L) << "), RMS over "
      << Sig(JsonNumber(iso, "duration_s")) << " s after " << Sig(JsonNumber(iso, "settle_s"))
-     << " s. The ratio shows how linear the loop is on this road (and the realisation's own scatter).\n\n";
+     << " s" << FadeInText(JsonNumber(iso, "fade_in_s"), JsonNumber(iso, "settle_s"))
+     << ". The ratio shows how linear the loop is on this road (and the realisation's own scatter).\n\n";
   MarkdownTable rms({"variant", "body_disp (m)", "body_acc (m/s^2)", "susp_defl (m)", "tyre_defl (m)"});
   for (const json& v : variants) {
     const json& r = v["iso8608_rms"];

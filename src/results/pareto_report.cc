@@ -3,28 +3,98 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <sstream>
 
 #include "base/number_text.h"
 #include "results/report_table.h"
 #include "results/run_warnings.h"
 #include "results/summary_json.h"
+#include "tuners/pareto_front.h"
 
 namespace afcis {
 namespace {
 
-// The objectives' own warnings (a normalised term taken raw) as run warnings.
-std::vector<RunWarning> ParetoWarnings(const ParetoReportInputs& in) {
-  std::vector<RunWarning> w;
-  for (const std::string& text : in.warnings) w.push_back({"objective_term", text});
-  return w;
-}
-
 using json = nlohmann::json;
 
 constexpr std::size_t kFrontTableRows = 40;
+// A hypervolume below this fraction of the box between the front's best values
+// and the reference point says the front barely beats the reference.
+constexpr double kTinyHypervolume = 1e-3;
 
 const MooEvaluation& At(const ParetoReportInputs& in, std::size_t record) { return in.records.at(record).evaluation; }
+
+// Front point p is worse than or as good as the passive car in every objective.
+bool DominatedByPassive(const ParetoReportInputs& in, std::size_t p) {
+  return in.passive.size() == in.spec.objectives.size() && Dominates(in.passive, At(in, in.front[p]).value.objectives);
+}
+
+std::string PointText(const std::vector<double>& v) {
+  std::string text;
+  for (double x : v) text += (text.empty() ? "(" : ", ") + Sig(x, 4);
+  return text + ")";
+}
+
+// hypervolume_reference: the hypervolume is 0 (no front point below the
+// reference in every objective) or tiny against the box between the front's
+// best value of each objective and the reference.
+std::vector<RunWarning> HypervolumeWarnings(const ParetoReportInputs& in) {
+  if (in.front.empty() || in.reference.size() != in.spec.objectives.size()) return {};
+  const std::string reference = "the reference point " + PointText(in.reference) +
+                                (in.spec.reference.empty() ? " (the passive car)" : "");
+  bool any_below = false;
+  std::vector<double> best(in.reference.size(), std::numeric_limits<double>::infinity());
+  for (std::size_t r : in.front) {
+    const std::vector<double>& f = At(in, r).value.objectives;
+    bool below = true;
+    for (std::size_t j = 0; j < f.size(); ++j) {
+      below = below && f[j] < in.reference[j];
+      best[j] = std::min(best[j], f[j]);
+    }
+    any_below = any_below || below;
+  }
+  if (!any_below)
+    return {{"hypervolume_reference", "no front point is below " + reference +
+                                          " in every objective: the hypervolume is 0 and compares nothing; set "
+                                          "[pareto] reference to a point the front dominates"}};
+  double box = 1;
+  for (std::size_t j = 0; j < best.size(); ++j) box *= in.reference[j] - best[j];
+  if (in.hypervolume >= kTinyHypervolume * box) return {};
+  return {{"hypervolume_reference", "the hypervolume " + Sig(in.hypervolume, 3) + " is " +
+                                        Sig(100 * in.hypervolume / box, 2) + " % of the box between the front's best " +
+                                        "values " + PointText(best) + " and " + reference +
+                                        ": few front points beat the reference, and barely; set [pareto] reference "
+                                        "to a point the whole front dominates"}};
+}
+
+// dominated_by_passive: front points no better than the passive car in any
+// objective. Then no front point beats the passive car in all (it would
+// dominate them), and the knee is the whole front's: maybe one of them.
+std::vector<RunWarning> PassiveWarnings(const ParetoReportInputs& in) {
+  long dominated = 0;
+  for (std::size_t p = 0; p < in.front.size(); ++p) dominated += DominatedByPassive(in, p);
+  if (dominated == 0) return {};
+  const bool knee = in.knee && DominatedByPassive(in, *in.knee);
+  return {{"dominated_by_passive",
+           std::to_string(dominated) + " of " + std::to_string(in.front.size()) +
+               " front points are dominated by the passive car " + PointText(in.passive) +
+               " (no better in any objective, worse in one; marked in the front table), and no front point "
+               "beats it in every objective" +
+               (knee ? ": the knee is one of them, the passive car is the better choice" : "")}};
+}
+
+// The run's warnings: the objectives' own (a normalised term taken raw), front
+// points at a variable's bound, the hypervolume's reference, the passive car.
+std::vector<RunWarning> ParetoWarnings(const ParetoReportInputs& in) {
+  std::vector<RunWarning> w;
+  for (const std::string& text : in.warnings) w.push_back({"objective_term", text});
+  std::vector<std::vector<double>> front_x;
+  for (std::size_t r : in.front) front_x.push_back(At(in, r).x);
+  for (std::vector<RunWarning> more : {FrontBoundWarnings(in.spec.tune.variables, front_x),
+                                       HypervolumeWarnings(in), PassiveWarnings(in)})
+    w.insert(w.end(), more.begin(), more.end());
+  return w;
+}
 
 json ParametersJson(const ParetoReportInputs& in, const std::vector<double>& x) {
   json j = json::object();
@@ -78,7 +148,8 @@ json FrontTableJson(const ParetoReportInputs& in) {
     rows.push_back({{"point", p},
                     {"evaluation", in.front[p]},
                     {"parameters", ParametersJson(in, e.x)},
-                    {"objectives", ObjectivesJson(in, e.value.objectives)}});
+                    {"objectives", ObjectivesJson(in, e.value.objectives)},
+                    {"dominated_by_passive", DominatedByPassive(in, p)}});
   }
   return rows;
 }
@@ -149,6 +220,9 @@ json ParetoSummaryJson(const ParetoReportInputs& in) {
             {"parameters", ParametersJson(in, e.x)},
             {"objectives", ObjectivesJson(in, e.value.objectives)},
             {"metrics", ExtrasJson(e.value.extras)},
+            {"beats_passive", in.passive.size() == e.value.objectives.size() &&
+                                  Dominates(e.value.objectives, in.passive)},
+            {"dominated_by_passive", DominatedByPassive(in, *in.knee)},
             {"study", "knee.toml"}};
   }
   return json{{"kind", "pareto"},
@@ -204,7 +278,12 @@ std::string ParetoReportMarkdown(const json& summary) {
   const json& knee = summary["knee"];
   if (knee.is_object()) {
     md << "## Knee\n\nFront point " << knee.value("point", 0L) << " (evaluation " << knee.value("evaluation", 0L)
-       << "): `afcis simulate knee.toml` reproduces it.\n\n";
+       << "): `afcis simulate knee.toml` reproduces it. "
+       << (knee.value("beats_passive", false)      ? "It beats the passive car in every objective."
+           : knee.value("dominated_by_passive", false) ? "**It is dominated by the passive car** (no front point beats it)."
+                                                       : "No front point beats the passive car in every objective: "
+                                                         "the knee trades one against another.")
+       << "\n\n";
     MarkdownTable t({"", "value"});
     for (const json& v : summary["variables"])
       t.Row({"`" + v.get<std::string>() + "`", Sig(JsonNumber(knee["parameters"], v.get<std::string>().c_str()), 6)});
@@ -219,7 +298,8 @@ std::string ParetoReportMarkdown(const json& summary) {
   const long knee_point = knee.is_object() ? knee.value("point", -1L) : -1L;
   for (const json& r : summary["front_table"]) {
     const long p = r.value("point", 0L);
-    std::vector<std::string> row{std::to_string(p) + (p == knee_point ? " (knee)" : "")};
+    std::vector<std::string> row{std::to_string(p) + (p == knee_point ? " (knee)" : "") +
+                                 (r.value("dominated_by_passive", false) ? " (dominated by passive)" : "")};
     for (const json& v : summary["variables"]) row.push_back(Sig(JsonNumber(r["parameters"], v.get<std::string>().c_str()), 5));
     for (const std::string& o : objectives) row.push_back(Sig(JsonNumber(r["objectives"], o.c_str()), 5));
     t.Row(row);

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "results/report_table.h"
+#include "road/road.h"
 
 namespace afcis {
 
@@ -37,11 +38,29 @@ std::vector<RunWarning> BoundWarnings(const std::vector<SearchVariable>& variabl
   return out;
 }
 
+std::vector<RunWarning> FrontBoundWarnings(const std::vector<SearchVariable>& variables,
+                                           const std::vector<std::vector<double>>& front_x) {
+  std::vector<RunWarning> out;
+  for (std::size_t i = 0; i < variables.size(); ++i) {
+    const SearchVariable& v = variables[i];
+    if (!(v.upper > v.lower)) continue;
+    for (const auto& [name, bound] : {std::pair{"lower", v.lower}, std::pair{"upper", v.upper}}) {
+      long at = 0;
+      for (const std::vector<double>& x : front_x) at += i < x.size() && RangeFraction(v, x[i], bound) <= kBoundFraction;
+      if (at == 0) continue;
+      out.push_back({"at_bound", "`" + v.name + "`: " + std::to_string(at) + " of " + std::to_string(front_x.size()) +
+                                     " front points at its " + name + " bound " + Sig(bound, 6) +
+                                     " (within 0.1 % of its range): the front may extend beyond it, widen the range"});
+    }
+  }
+  return out;
+}
+
 std::vector<RunWarning> MetricWarnings(const std::string& where, const Metrics& m,
-                                       const SimulationConfig& config) {
+                                       const SimulationConfig& config, const Metrics* initial) {
   std::vector<RunWarning> out;
   const double duration = config.simulation.duration;
-  if (m.settling_time >= duration - 0.5 / config.controller.rate)
+  if (IsTransientRoad(config.road.type) && m.settling_time >= duration - 0.5 / config.controller.rate)
     out.push_back({"never_settled", where + ": settling_time " + Sig(m.settling_time, 6) +
                                         " s equals the duration " + Sig(duration, 6) +
                                         " s: the body never settled within 2 %; a longer "
@@ -50,6 +69,21 @@ std::vector<RunWarning> MetricWarnings(const std::string& where, const Metrics& 
     out.push_back({"tyre_lift_off", where + ": max_tyre_load_ratio " + Sig(m.max_tyre_load_ratio, 4) +
                                         " >= 1 with a bilateral tyre: a real tyre would lift off "
                                         "the road here; set vehicle.tyre_contact = \"unilateral\""});
+  // A unilateral tyre that leaves the road is modelled; the warning is for a
+  // tuning that made it leave more often than the design it started from.
+  if (config.vehicle.tyre_contact == TyreContact::kUnilateral && initial &&
+      m.contact_loss_time > initial->contact_loss_time) {
+    const std::string times = initial->contact_loss_time > 0
+                                  ? Sig(m.contact_loss_time / initial->contact_loss_time, 3) + " times as often as"
+                                  : "where it never did in";
+    out.push_back({"tyre_lift_off", where + ": the tyre leaves the road " + times + " the initial design " +
+                                        "(contact_loss_time " + Sig(m.contact_loss_time, 4) + " against " +
+                                        Sig(initial->contact_loss_time, 4) + " of the run; peak tyre load ratio " +
+                                        Sig(m.max_tyre_load_ratio, 4) + " against " +
+                                        Sig(initial->max_tyre_load_ratio, 4) +
+                                        "): the tuning traded grip for its objective; a "
+                                        "[[constraints]] on contact_loss_time keeps it"});
+  }
   return out;
 }
 

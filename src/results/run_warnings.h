@@ -3,10 +3,14 @@
 // reader who does not look twice.
 //   at_bound        a tuned variable within 0.1 % of its range from a bound:
 //                   |x - bound| <= 0.001 (upper - lower), on the log range for
-//                   a log-scaled variable (the optimum may lie beyond it)
-//   never_settled   settling_time within half a sample of the duration
+//                   a log-scaled variable (the optimum may lie beyond it); for
+//                   a Pareto front, the front points so close to a bound
+//   never_settled   settling_time within half a sample of the duration (on a
+//                   transient road only: a sine or ISO road never settles)
 //   tyre_lift_off   max_tyre_load_ratio >= 1 with a bilateral tyre: the tyre
-//                   pulls the wheel down, a real one would leave the road
+//                   pulls the wheel down, a real one would leave the road;
+//                   with a unilateral tyre (lift-off modelled), a tuned design
+//                   whose contact_loss_time is above its initial design's
 //   diverged        evaluations whose simulation diverged
 //   objective_term  a normalised term taken raw (its passive value is 0)
 //   not_identifiable  a fitted parameter the traces do not determine
@@ -32,10 +36,16 @@ struct RunWarning {
 std::vector<RunWarning> BoundWarnings(const std::vector<SearchVariable>& variables,
                                       const std::vector<double>& x);
 
+// One at_bound per variable and bound that front points (their variables
+// `front_x`) lie at: the front may extend beyond the bound.
+std::vector<RunWarning> FrontBoundWarnings(const std::vector<SearchVariable>& variables,
+                                           const std::vector<std::vector<double>>& front_x);
+
 // never_settled and tyre_lift_off for one simulated run; `where` names it
-// ("tuned, scenario step"), `config` is the configuration that produced `m`.
+// ("tuned, scenario step"), `config` is the configuration that produced `m`;
+// `initial` the metrics of the design it was tuned from, if any.
 std::vector<RunWarning> MetricWarnings(const std::string& where, const Metrics& m,
-                                       const SimulationConfig& config);
+                                       const SimulationConfig& config, const Metrics* initial = nullptr);
 
 // One diverged warning when `diverged` > 0 of `total` evaluations diverged.
 std::vector<RunWarning> DivergedWarnings(long diverged, long total, const std::string& what);

@@ -11,7 +11,11 @@ namespace afcis {
 
 nlohmann::json MetricsJson(const Metrics& metrics) {
   nlohmann::json j = nlohmann::json::object();
-  for (const MetricInfo& info : kMetricTable) j[std::string(info.name)] = metrics.*info.member;
+  // JSON has no NaN: a metric not reported (settling_time on a sine or ISO road) is null.
+  for (const MetricInfo& info : kMetricTable) {
+    const double value = metrics.*info.member;
+    j[std::string(info.name)] = std::isnan(value) ? nlohmann::json(nullptr) : nlohmann::json(value);
+  }
   return j;
 }
 

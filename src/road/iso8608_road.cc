@@ -22,7 +22,7 @@ double Iso8608BandIntegral(char road_class, double n_low, double n_high) {
   return Iso8608ReferenceDensity(road_class) * kN0 * kN0 * (1.0 / n_low - 1.0 / n_high);
 }
 
-Iso8608Road::Iso8608Road(const Iso8608Params& p) {
+Iso8608Road::Iso8608Road(const Iso8608Params& p) : fade_in_(p.fade_in) {
   const double dn = (p.band_high - p.band_low) / p.count;
   std::mt19937_64 gen(p.seed);
   for (int i = 0; i < p.count; ++i) {
@@ -76,22 +76,45 @@ void Iso8608Road::Sum(const std::vector<double>& coef_re, const std::vector<doub
   im = e_re * p_im + e_im * p_re;
 }
 
-double Iso8608Road::Height(double t) const {
+double Iso8608Road::SumHeight(double t) const {
   double re, im;
   Sum(c_re_, c_im_, t, re, im);
   return re;
 }
 
-double Iso8608Road::Slope(double t) const {
+double Iso8608Road::SumSlope(double t) const {
   double re, im;
   Sum(d_re_, d_im_, t, re, im);
   return -im;
 }
 
-double Iso8608Road::Curvature(double t) const {
+double Iso8608Road::SumCurvature(double t) const {
   double re, im;
   Sum(e_re_, e_im_, t, re, im);
   return -re;
+}
+
+Iso8608Road::Fade Iso8608Road::FadeAt(double t) const {
+  if (t <= 0.0) return {0.0, 0.0, 0.0};
+  const double k = std::numbers::pi / fade_in_;
+  return {0.5 * (1.0 - std::cos(k * t)), 0.5 * k * std::sin(k * t), 0.5 * k * k * std::cos(k * t)};
+}
+
+double Iso8608Road::Height(double t) const {
+  if (!Fading(t)) return SumHeight(t);
+  return FadeAt(t).w * SumHeight(t);
+}
+
+double Iso8608Road::Slope(double t) const {
+  if (!Fading(t)) return SumSlope(t);
+  const Fade f = FadeAt(t);
+  return f.w * SumSlope(t) + f.dw * SumHeight(t);
+}
+
+double Iso8608Road::Curvature(double t) const {
+  if (!Fading(t)) return SumCurvature(t);
+  const Fade f = FadeAt(t);
+  return f.w * SumCurvature(t) + 2.0 * f.dw * SumSlope(t) + f.ddw * SumHeight(t);
 }
 
 }  // namespace afcis

@@ -18,6 +18,13 @@
 // q^4): two sincos and about 8 flops per term instead of a cos (or sin) per term.
 // |q| = 1, so the rounding error stays near count * eps * sum_i a_i (tested
 // against the direct sum).
+//
+// The road starts from rest: the sum z_iso is faded in over fade_in = T_f seconds,
+//   zr = w z_iso,  zr' = w z_iso' + w' z_iso,  zr'' = w z_iso'' + 2 w' z_iso' + w'' z_iso,
+//   w = (1 - cos(pi t / T_f)) / 2 for 0 <= t < T_f, 0 before, 1 after,
+// so zr(0) = zr'(0) = 0 and w is C1 at both ends (w' = 0 there). Without it
+// the road starts with a step of z_iso(0), centimetres on class C or rougher,
+// that the tyre load and contact metrics then report. T_f = 0: z_iso as it is.
 #pragma once
 
 #include <cstdint>
@@ -32,6 +39,7 @@ struct Iso8608Params {
   double band_high = 2.83;  // cycle/m, > band_low
   int count = 200;          // sinusoids, 1..100000
   std::uint64_t seed = 1;
+  double fade_in = 1.0;     // s, >= 0: T_f of the fade-in from rest (0: none)
   bool operator==(const Iso8608Params&) const = default;
 };
 
@@ -55,12 +63,24 @@ class Iso8608Road {
   const std::vector<double>& phases() const { return phase_; }
 
  private:
+  // The un-faded sum z_iso and its derivatives at t.
+  double SumHeight(double t) const;
+  double SumSlope(double t) const;
+  double SumCurvature(double t) const;
+  // Whether t is inside the fade (w < 1), and w, w', w'' there.
+  bool Fading(double t) const { return fade_in_ > 0.0 && t < fade_in_; }
+  struct Fade {
+    double w, dw, ddw;  // -, 1/s, 1/s^2
+  };
+  Fade FadeAt(double t) const;
+
   // Re and Im of e^{i omega_0 t} sum_i coef_i q^i.
   void Sum(const std::vector<double>& coef_re, const std::vector<double>& coef_im, double t, double& re,
            double& im) const;
 
   std::vector<double> amplitude_, omega_, phase_;
   double omega0_ = 0, domega_ = 0;   // rad/s
+  double fade_in_ = 0;               // s
   std::vector<double> c_re_, c_im_;  // a_i e^{i phi_i}, m
   std::vector<double> d_re_, d_im_;  // omega_i a_i e^{i phi_i}, m/s
   std::vector<double> e_re_, e_im_;  // omega_i^2 a_i e^{i phi_i}, m/s^2

@@ -22,6 +22,10 @@ const char* RoadTypeName(RoadType type) {
   return "?";
 }
 
+bool IsTransientRoad(RoadType type) {
+  return type == RoadType::kBump || type == RoadType::kStep || type == RoadType::kCsv;
+}
+
 Road MakeRoad(const RoadParams& p) {
   switch (p.type) {
     case RoadType::kBump: return BumpRoad(p.bump);

@@ -22,6 +22,11 @@ enum class RoadType { kBump, kStep, kSine, kIso8608, kCsv };
 std::optional<RoadType> RoadTypeFromName(std::string_view name);
 const char* RoadTypeName(RoadType type);
 
+// A road that ends at rest or at a constant (bump, step, csv): a response to it
+// settles, so its settling time is defined. A sine or iso8608 road excites the
+// car to the end (docs/model.md section 7: no settling time there).
+bool IsTransientRoad(RoadType type);
+
 struct RoadParams {
   RoadType type = RoadType::kBump;
   BumpParams bump;

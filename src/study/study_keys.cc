@@ -240,6 +240,10 @@ const KeySpec kKeys[] = {
     {.path = "road.seed", .kind = KeyKind::kInteger, .unit = "-",
      .doc = "seed of the phase generator", .lower = 0, .upper = kMaxSeed,
      .road_type = RoadType::kIso8608, AFCIS_NUMBER(config, road.iso8608.seed)},
+    {.path = "road.fade_in", .unit = "s",
+     .doc = "raised-cosine fade-in from rest, w = (1 - cos(pi t / T))/2 for t < T; 0 disables",
+     .lower = 0, .upper = 1e5, .road_type = RoadType::kIso8608,
+     AFCIS_NUMBER(config, road.iso8608.fade_in)},
     {.path = "road.path", .kind = KeyKind::kString,
      .doc = "CSV with a time column (time_s or time, s) and a height column (height_m, height "
             "or road_m, m), relative to the study file's directory",

@@ -35,7 +35,7 @@ void WriteClosedLoopModeSection(std::ostream& md, const PaperRun& run, const jso
   auto add = [&](const std::string& name, double frequency, double damping, const json& v) {
     const json& m = v["metrics"];
     t.Row({name, Sig(frequency, 4), Sig(damping, 3), Sig(m["rms_body_acc"]), Sig(m["max_susp_defl"]),
-           Sig(m["settling_time"], 3), Sig(m["mode_psd_db"]), Dbs(v["mode_psd_reduction_db"])});
+           Sig(JsonNumber(m, "settling_time"), 3), Sig(m["mode_psd_db"]), Dbs(v["mode_psd_reduction_db"])});
   };
   add(variant, fixed.frequency, fixed.damping, hand);
   add(row["name"], row["frequency_hz"], row["damping"], row);

@@ -6,6 +6,7 @@
 #include "app/paper/paper_mass_error.h"
 #include "model/presets.h"
 #include "results/report_table.h"
+#include "results/summary_json.h"
 
 namespace afcis {
 
@@ -46,7 +47,7 @@ void WriteHandTunedComparison(std::ostream& md, const PaperRun& run) {
     const std::string name = v["name"];
     t.Row({name, Sig(m["rms_body_acc"]), Sig(m["peak_body_acc"]), Sig(m["iso2631_wk_rms"]),
            v["comfort"].get<std::string>(), Sig(defl) + (defl > limit ? " (over " + Sig(limit) + ")" : " (< " + Sig(limit) + ")"),
-           Sig(m["rms_tyre_defl"]), Sig(m["settling_time"], 3), Sig(m["mode_psd_db"]),
+           Sig(m["rms_tyre_defl"]), Sig(JsonNumber(m, "settling_time"), 3), Sig(m["mode_psd_db"]),
            Dbs(v["mode_psd_reduction_db"]),
            run.spec.reported_reduction.contains(name) ? Dbs(run.spec.reported_reduction[name]) : ""});
   }
@@ -83,19 +84,24 @@ void WriteConclusions(std::ostream& md, const PaperRun& run) {
   {
     bool all_settle = true, all_faster = true;
     std::string list;
-    const double afc_settle = VariantNamed(cv, baseline)["metrics"]["settling_time"];
+    const double afc_settle = JsonNumber(VariantNamed(cv, baseline)["metrics"], "settling_time");
     for (const json& v : cv) {
       const std::string name = v["name"];
       if (name == "passive" || name == baseline) continue;
-      const double ts = v["metrics"]["settling_time"];
+      const double ts = JsonNumber(v["metrics"], "settling_time");
       all_settle = all_settle && ts < settings.reported_settling_s;
       all_faster = all_faster && ts < afc_settle;
       list += (list.empty() ? "" : ", ") + name + " " + Sig(ts, 3) + " s";
     }
-    md << "- **With shaping the vibration settles in under " << Sig(settings.reported_settling_s) << " s, much less than with AFC**: "
-       << list << " against " << baseline << " " << Sig(afc_settle, 3) << " s (2 % band). "
+    md << "- **With shaping the vibration settles in under " << Sig(settings.reported_settling_s) << " s, much less than with AFC**: ";
+    if (std::isnan(afc_settle)) {
+      md << "not measured: the settling time is defined on a bump, step or csv road only, not on this "
+         << RoadTypeName(run.study.config.road.type) << " road.\n";
+    } else {
+      md << list << " against " << baseline << " " << Sig(afc_settle, 3) << " s (2 % band). "
        << (all_settle ? "Under the bound: holds. " : "Not all under the bound. ")
        << (all_faster ? "All faster than " + baseline + ": holds." : "Not all faster than " + baseline + ".") << "\n";
+    }
   }
   {
     std::string best_name;

@@ -25,7 +25,9 @@ nlohmann::json RunIsoRoadComparison(const PaperRun& run) {
 
 void WriteIsoRoadSection(std::ostream& md, const PaperRun& run, const nlohmann::json& iso) {
   md << "\n### ISO 8608 class " << run.spec.iso_class << " road at " << Sig(run.spec.iso_speed)
-     << " m/s\n\n";
+     << " m/s\n\nThe road fades in from rest over its first " << Sig(Iso8608Params{}.fade_in)
+     << " s (`road.fade_in`, a raised cosine): the car starts at rest on level ground, not on a step of the "
+        "random profile's initial height. The metrics are over the whole run, the fade included.\n\n";
   MarkdownTable table({"variant", "RMS acc (m/s^2)", "ISO Wk RMS (m/s^2)", "comfort",
                        "max susp defl (m)", "RMS tyre defl (m)", "PSD at mode (dB)"});
   for (const nlohmann::json& v : iso) {

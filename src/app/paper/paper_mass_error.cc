@@ -53,7 +53,7 @@ void WriteMassErrorSection(std::ostream& md, const nlohmann::json& mass) {
   for (const nlohmann::json& v : mass) {
     const nlohmann::json& m = v["metrics"];
     table.Row({v["name"], Sig(v["mass_ratio"]), Sig(m["rms_body_acc"]), Sig(m["max_susp_defl"]),
-               Sig(m["settling_time"], 3), Sig(m["mode_psd_db"])});
+               Sig(JsonNumber(m, "settling_time"), 3), Sig(m["mode_psd_db"])});
   }
   md << table.Render();
 }

@@ -110,7 +110,7 @@ void WriteTunedTables(std::ostream& md, const PaperRun& run, const json& tuned) 
     const json& m = s["metrics"];
     st.Row({s["name"], Sig(s["frequency_hz"]), Sig(s["damping"]), Sig(m["mode_psd_db"]),
             Dbs(base["mode_psd_db"].get<double>() - m["mode_psd_db"].get<double>()), Sig(m["rms_body_acc"]),
-            Sig(m["max_susp_defl"]), Sig(m["settling_time"], 3), s["feasible"].get<bool>() ? "yes" : "no"});
+            Sig(m["max_susp_defl"]), Sig(JsonNumber(m, "settling_time"), 3), s["feasible"].get<bool>() ? "yes" : "no"});
   }
   md << "Shaper frequency and damping tuned, controller as assumed:\n\n" << st.Render() << "\n";
   double tuned_afc_level = base["mode_psd_db"];
@@ -123,7 +123,7 @@ void WriteTunedTables(std::ostream& md, const PaperRun& run, const json& tuned) 
     for (const auto& [k, val] : s["parameters"].items()) params += (params.empty() ? "" : ", ") + k.substr(k.find('.') + 1) + " " + Sig(val);
     const json& m = s["metrics"];
     ct.Row({s["name"], params, Sig(m["mode_psd_db"]), Dbs(tuned_afc_level - m["mode_psd_db"].get<double>()),
-            Sig(m["rms_body_acc"]), Sig(m["max_susp_defl"]), Sig(m["settling_time"], 3),
+            Sig(m["rms_body_acc"]), Sig(m["max_susp_defl"]), Sig(JsonNumber(m, "settling_time"), 3),
             s["feasible"].get<bool>() ? "yes" : "no"});
   }
   md << "The whole controller tuned (kp, kd, M', and the shaper where there is one):\n\n" << ct.Render() << "\n";
