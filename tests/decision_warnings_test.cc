@@ -2,8 +2,8 @@
 // results/pareto_report.h), each on a crafted case and silent on its opposite:
 // a tuned unilateral tyre leaving the road more often than its initial design,
 // Pareto front points at a variable's bound, a hypervolume of 0 or tiny against
-// its reference, front points (and the knee) dominated by the passive car, and
-// the knee chosen among the points that beat the passive car.
+// its reference, a knee dominated by the passive car (other such front points
+// marked), and the knee chosen among the points that beat the passive car.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -128,15 +128,19 @@ TEST(ParetoWarnings, FrontPointsAndAKneeDominatedByThePassiveCar) {
   // Every point worse than the passive car in both objectives, the knee too.
   const ParetoCase worse = Front({{1.1, 1.3}, {1.2, 1.2}, {1.3, 1.1}}, x);
   const json s = ParetoSummaryJson(worse.Inputs({2, 2}, {1, 1}));
-  EXPECT_TRUE(Has(s["warnings"], "dominated_by_passive", "3 of 3 front points")) << s["warnings"];
-  EXPECT_TRUE(Has(s["warnings"], "dominated_by_passive", "the knee is one of them"));
+  EXPECT_TRUE(Has(s["warnings"], "dominated_by_passive", "the knee is dominated by the passive car (1, 1)"))
+      << s["warnings"];
+  EXPECT_TRUE(Has(s["warnings"], "dominated_by_passive", "3 of 3 are worse than it in all"));
+  EXPECT_EQ(s["front_dominated_by_passive"], 3);
   EXPECT_TRUE(s["knee"]["dominated_by_passive"].get<bool>());
   EXPECT_FALSE(s["knee"]["beats_passive"].get<bool>());
-  // One dominated point in the front's concave part; the knee (0.3, 1.12) is not.
-  const ParetoCase mixed = Front({{0.2, 1.5}, {0.3, 1.12}, {1.1, 1.1}, {1.5, 0.2}}, std::vector<std::vector<double>>(4, {5000.0, 1000.0}));
+  // One dominated point in the front's concave part, marked; the knee (0.3, 1.12)
+  // is not dominated: no warning.
+  const ParetoCase mixed =
+      Front({{0.2, 1.5}, {0.3, 1.12}, {1.1, 1.1}, {1.5, 0.2}}, std::vector<std::vector<double>>(4, {5000.0, 1000.0}));
   const json m = ParetoSummaryJson(mixed.Inputs({2, 2}, {1, 1}));
-  EXPECT_TRUE(Has(m["warnings"], "dominated_by_passive", "1 of 4 front points")) << m["warnings"];
-  EXPECT_FALSE(Has(m["warnings"], "dominated_by_passive", "the knee is one of them"));
+  EXPECT_FALSE(Has(m["warnings"], "dominated_by_passive")) << m["warnings"];
+  EXPECT_EQ(m["front_dominated_by_passive"], 1);
   EXPECT_EQ(m["knee"]["point"], 1);
   EXPECT_FALSE(m["knee"]["dominated_by_passive"].get<bool>());
   EXPECT_FALSE(m["knee"]["beats_passive"].get<bool>());
@@ -145,9 +149,11 @@ TEST(ParetoWarnings, FrontPointsAndAKneeDominatedByThePassiveCar) {
   // The knee beats the passive car: said so.
   const ParetoCase good = Front({{0.3, 0.9}, {0.6, 0.6}, {0.9, 0.3}}, x);
   EXPECT_TRUE(ParetoSummaryJson(good.Inputs({2, 2}, {1, 1}))["knee"]["beats_passive"].get<bool>());
-  // A trade-off front (no point worse in both): silent.
+  // A trade-off front (no point worse in both): silent, nothing marked.
   const ParetoCase trade = Front({{0.5, 1.2}, {0.8, 0.8}, {1.2, 0.5}}, x);
-  EXPECT_FALSE(Has(ParetoSummaryJson(trade.Inputs({2, 2}, {1, 1}))["warnings"], "dominated_by_passive"));
+  const json t = ParetoSummaryJson(trade.Inputs({2, 2}, {1, 1}));
+  EXPECT_FALSE(Has(t["warnings"], "dominated_by_passive"));
+  EXPECT_EQ(t["front_dominated_by_passive"], 0);
 }
 
 }  // namespace

@@ -8,11 +8,14 @@
 
 #include <cmath>
 #include <numbers>
+#include <string>
 #include <vector>
 
 #include "road/iso8608_road.h"
 #include "road/tabulated_road.h"
 #include "sim/simulator.h"
+#include "study/study_error.h"
+#include "study/study_file.h"
 
 namespace afcis {
 namespace {
@@ -110,6 +113,28 @@ TEST(IsoRoadFadeIn, TheStageGridTableReadsTheFadedRoad) {
     const double t = 1.0 - d + s * d;
     EXPECT_LE(std::abs(table.Slope(t) - exact.Slope(t)), 4.0 / 27.0 * d * jump + 1e-9) << t;
   }
+}
+
+std::string StudyErrorOf(const std::string& text) {
+  try {
+    ParseStudy(text, "fade.toml", ".");
+  } catch (const StudyError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(IsoRoadFadeIn, StudyKeyRoadFadeIn) {
+  EXPECT_EQ(ParseStudy("[road]\ntype = \"iso8608\"\n", "fade.toml", ".").config.road.iso8608.fade_in, 1.0);
+  EXPECT_EQ(ParseStudy("[road]\ntype = \"iso8608\"\nfade_in = 0\n", "fade.toml", ".").config.road.iso8608.fade_in,
+            0.0);
+  EXPECT_EQ(ParseStudy("[road]\ntype = \"iso8608\"\nfade_in = 2.5\n", "fade.toml", ".").config.road.iso8608.fade_in,
+            2.5);
+  const std::string negative = StudyErrorOf("[road]\ntype = \"iso8608\"\nfade_in = -1\n");
+  EXPECT_NE(negative.find("fade.toml:3:11: road.fade_in = -1: must be >= 0 s"), std::string::npos) << negative;
+  const std::string bump = StudyErrorOf("[road]\ntype = \"bump\"\nfade_in = 1\n");
+  EXPECT_NE(bump.find("road.fade_in"), std::string::npos) << bump;
+  EXPECT_NE(bump.find("iso8608"), std::string::npos) << bump;
 }
 
 }  // namespace

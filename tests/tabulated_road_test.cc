@@ -108,7 +108,10 @@ TEST(TabulatedRoad, BetweenNodesWithinTheHermiteRemainder) {
     for (int n = 0; n < 20000; ++n) {
       const double t = uniform(gen);
       worst_h = std::max(worst_h, std::abs(table.Height(t) - exact.Height(t)));
-      worst_s = std::max(worst_s, std::abs(table.Slope(t) - exact.Slope(t)));
+      // zr'' jumps at the end of the fade-in: the interval ending there has its
+      // own bound (tests/road_fade_in_test.cc).
+      const double fade = c.road.iso8608.fade_in;
+      if (!(t >= fade - d && t < fade)) worst_s = std::max(worst_s, std::abs(table.Slope(t) - exact.Slope(t)));
       double h, sl;  // the shaped reference's call: the same doubles as the two alone
       table.HeightAndSlope(t, h, sl);
       EXPECT_EQ(h, table.Height(t));

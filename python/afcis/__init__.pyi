@@ -85,7 +85,7 @@ class Objective:
         """J + penalty_weight * sum(max(0, g))."""
     def feasible(self, x: npt.ArrayLike) -> bool: ...
     def evaluate(self, x: npt.ArrayLike) -> dict[str, Any]:
-        """x (study values), objective, constraints, merit, feasible, diverged, metrics (mean over scenarios)."""
+        """x (study values), objective, constraints, merit, feasible, diverged, metrics (mean over scenarios; None where not reported, as settling_time on a sine or ISO road)."""
     def study_values(self, x: npt.ArrayLike) -> list[float]:
         """The study's values at x (in unit mode: u mapped and clamped)."""
     def start_points(self) -> list[list[float]]:

@@ -104,7 +104,9 @@ class PyObjective {
 py::dict EvaluationDict(PyObjective& o, const py::handle& x) {
   const ProblemValue v = o.Evaluate(x);
   py::dict metrics;
-  for (std::size_t m = 0; m < kMetricTable.size(); ++m) metrics[py::str(std::string(kMetricTable[m].name))] = v.extras[m];
+  for (std::size_t m = 0; m < kMetricTable.size(); ++m)  // None: not reported (settling_time on a sine or ISO road)
+    metrics[py::str(std::string(kMetricTable[m].name))] =
+        std::isnan(v.extras[m]) ? py::object(py::none()) : py::object(py::float_(v.extras[m]));
   py::dict d;
   d["x"] = o.StudyValues(x);
   d["objective"] = v.objective;

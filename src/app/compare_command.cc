@@ -1,6 +1,7 @@
 #include "app/compare_command.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
@@ -38,6 +39,7 @@ constexpr const char* kPassiveName = "passive";
 
 // "holds" when the variant's metric is <= max, "violated" otherwise (NaN: violated).
 const char* Verdict(const Metrics& m, const MetricConstraint& c) {
+  if (std::isnan(m.*c.metric.member)) return "not defined on this road";  // settling_time on a sine or ISO road
   return m.*c.metric.member <= c.max ? "holds" : "violated";
 }
 

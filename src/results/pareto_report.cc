@@ -67,20 +67,24 @@ std::vector<RunWarning> HypervolumeWarnings(const ParetoReportInputs& in) {
                                         "to a point the whole front dominates"}};
 }
 
-// dominated_by_passive: front points no better than the passive car in any
+long DominatedByPassiveCount(const ParetoReportInputs& in) {
+  long n = 0;
+  for (std::size_t p = 0; p < in.front.size(); ++p) n += DominatedByPassive(in, p);
+  return n;
+}
+
+// dominated_by_passive: the knee no better than the passive car in any
 // objective. Then no front point beats the passive car in all (it would
-// dominate them), and the knee is the whole front's: maybe one of them.
+// dominate the knee), and the knee is the whole front's. Other front points
+// the passive car dominates are marked in the front table, not warned of.
 std::vector<RunWarning> PassiveWarnings(const ParetoReportInputs& in) {
-  long dominated = 0;
-  for (std::size_t p = 0; p < in.front.size(); ++p) dominated += DominatedByPassive(in, p);
-  if (dominated == 0) return {};
-  const bool knee = in.knee && DominatedByPassive(in, *in.knee);
+  if (!in.knee || !DominatedByPassive(in, *in.knee)) return {};
   return {{"dominated_by_passive",
-           std::to_string(dominated) + " of " + std::to_string(in.front.size()) +
-               " front points are dominated by the passive car " + PointText(in.passive) +
-               " (no better in any objective, worse in one; marked in the front table), and no front point "
-               "beats it in every objective" +
-               (knee ? ": the knee is one of them, the passive car is the better choice" : "")}};
+           "the knee is dominated by the passive car " + PointText(in.passive) +
+               " (no better in any objective, worse in one): no front point beats the passive car in every "
+               "objective, and " + std::to_string(DominatedByPassiveCount(in)) + " of " +
+               std::to_string(in.front.size()) + " are worse than it in all; here the passive car is the better "
+               "choice"}};
 }
 
 // The run's warnings: the objectives' own (a normalised term taken raw), front
@@ -237,6 +241,7 @@ json ParetoSummaryJson(const ParetoReportInputs& in) {
               {"diverged_evaluations", diverged},
               {"units", in.units},
               {"front_size", static_cast<long>(in.front.size())},
+              {"front_dominated_by_passive", DominatedByPassiveCount(in)},
               {"hypervolume", in.hypervolume},
               {"reference_point", in.reference},
               {"reference_is_passive", in.spec.reference.empty()},
@@ -307,6 +312,11 @@ std::string ParetoReportMarkdown(const json& summary) {
   md << t.Render() << "\n"
      << (summary.value("front_size", 0UL) > summary["front_table"].size()
              ? "Evenly spaced points of the front; all of them in `front.csv`. "
+             : "")
+     << (summary.value("front_dominated_by_passive", 0L) > 0
+             ? std::to_string(summary.value("front_dominated_by_passive", 0L)) +
+                   " front points are dominated by the passive car (no better in any objective; marked in the "
+                   "table): a design worse than none. "
              : "")
      << "Each front point is a simulate study, `front/NNN.toml` (NNN = point); `afcis simulate` of it gives "
         "its metrics.\n\n![front](front.png)\n";
