@@ -93,6 +93,22 @@ TEST(IsoRoadFadeIn, ZeroFadeIsThePlainSumEverywhere) {
   EXPECT_NEAR(road.Height(0.0), direct, 1e-15);
 }
 
+// A bound on |d^n zr / dt^n| of the faded road: by Leibniz, sum_k C(n, k)
+// max|w^(k)| m_(n-k), m_j = sum_i a_i omega_i^j, max|w^(k)| = (pi / T_f)^k / 2 for k >= 1.
+double FadedDerivativeBound(const Iso8608Road& road, int n, double tf) {
+  auto m = [&](int j) {
+    double sum = 0;
+    for (std::size_t i = 0; i < road.amplitudes().size(); ++i) sum += road.amplitudes()[i] * std::pow(road.omegas()[i], j);
+    return sum;
+  };
+  double bound = m(n), binomial = 1;
+  for (int k = 1; k <= n; ++k) {
+    binomial = binomial * (n - k + 1) / k;
+    bound += binomial * 0.5 * std::pow(std::numbers::pi / tf, k) * m(n - k);
+  }
+  return bound;
+}
+
 TEST(IsoRoadFadeIn, TheStageGridTableReadsTheFadedRoad) {
   const Iso8608Params p = IssueRoad(1.0);
   const StageGrid grid{1000.0, 2, 2000};
@@ -102,16 +118,22 @@ TEST(IsoRoadFadeIn, TheStageGridTableReadsTheFadedRoad) {
     EXPECT_EQ(table.Height(t), exact.Height(t)) << t;
     EXPECT_EQ(table.Slope(t), exact.Slope(t)) << t;
   }
-  // Between nodes inside the fade: the Hermite interpolant of the faded road.
-  for (double t : {0.0101, 0.4321}) EXPECT_NEAR(table.Height(t), exact.Height(t), 1e-12) << t;
+  // Between nodes inside the fade: within the Hermite remainder of the faded road.
+  const double d = 1.0 / (2 * 2 * 1000.0);
+  const double height_bound = FadedDerivativeBound(exact, 4, p.fade_in) * std::pow(d, 4) / 384;
+  const double slope_bound = FadedDerivativeBound(exact, 5, p.fade_in) * std::pow(d, 4) / 384;
+  for (double t : {0.0101, 0.4321, 0.90013}) {
+    EXPECT_NE(table.Height(t), exact.Height(t)) << t;  // interpolated, not a node
+    EXPECT_LE(std::abs(table.Height(t) - exact.Height(t)), height_bound) << t;
+    EXPECT_LE(std::abs(table.Slope(t) - exact.Slope(t)), slope_bound) << t;
+  }
   // zr'' jumps at T_f by w''(T_f-) z_iso(T_f) = -(pi^2 / 2 T_f^2) z_iso(T_f); on the
   // interval ending at T_f the slope's interpolant takes the right-hand zr'', an
-  // error of at most (4/27) d |jump| (the weight s^2 (1 - s) d of y1').
-  const double d = 1.0 / (2 * 2 * 1000.0);
+  // error of at most (4/27) d |jump| (the weight s^2 (1 - s) d of y1') more.
   const double jump = 0.5 * std::numbers::pi * std::numbers::pi * std::abs(exact.Height(1.0));
   for (double s : {0.25, 2.0 / 3.0, 0.9}) {
     const double t = 1.0 - d + s * d;
-    EXPECT_LE(std::abs(table.Slope(t) - exact.Slope(t)), 4.0 / 27.0 * d * jump + 1e-9) << t;
+    EXPECT_LE(std::abs(table.Slope(t) - exact.Slope(t)), 4.0 / 27.0 * d * jump + slope_bound) << t;
   }
 }
 
@@ -133,8 +155,7 @@ TEST(IsoRoadFadeIn, StudyKeyRoadFadeIn) {
   const std::string negative = StudyErrorOf("[road]\ntype = \"iso8608\"\nfade_in = -1\n");
   EXPECT_NE(negative.find("fade.toml:3:11: road.fade_in = -1: must be >= 0 s"), std::string::npos) << negative;
   const std::string bump = StudyErrorOf("[road]\ntype = \"bump\"\nfade_in = 1\n");
-  EXPECT_NE(bump.find("road.fade_in"), std::string::npos) << bump;
-  EXPECT_NE(bump.find("iso8608"), std::string::npos) << bump;
+  EXPECT_NE(bump.find("road.fade_in = 1: does not apply to road.type = \"bump\""), std::string::npos) << bump;
 }
 
 }  // namespace

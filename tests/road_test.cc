@@ -1,6 +1,8 @@
 // Roads: the ISO 8608 road's fast evaluation against its defining sum, its
 // slope against a central difference, its class densities against the ISO 8608
 // table, and its variance (total and per octave) against the integral of Gd.
+// These are properties of the stationary sum: fade_in = 0 where the first
+// second matters (the fade-in from rest: tests/road_fade_in_test.cc).
 #include "road/iso8608_road.h"
 
 #include <gtest/gtest.h>
@@ -35,6 +37,7 @@ TEST(Iso8608Road, EqualsTheSumOfItsSinusoids) {
     p.speed = 27.0;
     p.count = count;
     p.seed = 11;
+    p.fade_in = 0;
     const Iso8608Road road(p);
     double amplitude_sum = 0, slope_scale = 0;
     for (std::size_t i = 0; i < road.amplitudes().size(); ++i) {
@@ -102,6 +105,7 @@ TEST(Iso8608Road, EveryOctavesVarianceIsTheIntegralOfGdOverItForEveryClass) {
     p.band_high = 2.56;
     p.count = 255;
     p.seed = 3 + c;
+    p.fade_in = 0;
     const Iso8608Road road(p);
     std::vector<double> z(kSamples);
     for (int k = 0; k < kSamples; ++k) z[k] = road.Height(k * (kLength / kSamples) / kSpeed);

@@ -62,6 +62,7 @@ TEST(SettlingScope, NullInJsonAndNaNWhenReadBack) {
   Metrics m;
   m.settling_time = std::nan("");
   m.rms_body_acc = 0.5;
+  EXPECT_TRUE(MetricsJson(m)["settling_time"].is_null());  // in memory too, not a NaN dumped as null
   const json j = json::parse(MetricsJson(m).dump());
   EXPECT_TRUE(j["settling_time"].is_null());
   EXPECT_EQ(j["rms_body_acc"].get<double>(), 0.5);
