@@ -182,12 +182,13 @@ std::vector<std::pair<std::string, RoadType>> ObjectiveRoads(const Study& study)
   };
   if (study.meta.kind == StudyKind::kTune) scenarios(ReadTuneSpec(study).scenarios);
   if (study.meta.kind == StudyKind::kPareto) scenarios(ReadParetoSpec(study).tune.scenarios);
-  if (study.meta.kind == StudyKind::kSweep && ReadSweepSpec(study).objective) {
-    roads.push_back({"the study's road", study.config.road.type});
-    for (const SweepVariable& v : ReadSweepSpec(study).variables)
-      for (const std::string& c : v.choices)
-        if (v.path == "road.type" && RoadTypeFromName(c)) roads.push_back({"the sweep's road.type \"" + c + "\"", *RoadTypeFromName(c)});
-  }
+  if (study.meta.kind != StudyKind::kSweep) return roads;
+  const SweepSpec sweep = ReadSweepSpec(study);
+  if (!sweep.objective) return roads;
+  roads.push_back({"the study's road", study.config.road.type});
+  for (const SweepVariable& v : sweep.variables)
+    for (const std::string& c : v.choices)
+      if (v.path == "road.type" && RoadTypeFromName(c)) roads.push_back({"the sweep's road.type \"" + c + "\"", *RoadTypeFromName(c)});
   return roads;
 }
 
@@ -198,16 +199,18 @@ void CheckSettlingObjective(const Study& study) {
   const auto roads = ObjectiveRoads(study);
   const auto steady = std::find_if(roads.begin(), roads.end(), [](const auto& r) { return !IsTransientRoad(r.second); });
   if (steady == roads.end()) return;
-  std::vector<std::string> paths{"objective.weights.settling_time"};
-  if (study.meta.kind == StudyKind::kPareto) paths = {"pareto.objectives"};
+  // Where settling_time can be written: a weight (tune, sweep), a Pareto objective, a constraint.
+  auto names_it = [](toml::node_view<const toml::node> node) {
+    if (node.value<std::string>() == "settling_time") return true;
+    const toml::array* a = node.as_array();
+    return a && std::any_of(a->begin(), a->end(), [](const toml::node& n) { return n.value<std::string>() == "settling_time"; });
+  };
+  std::vector<std::string> paths{study.meta.kind == StudyKind::kPareto ? "pareto.objectives" : "objective.weights.settling_time"};
   if (const toml::array* constraints = study.document["constraints"].as_array())
     for (std::size_t i = 0; i < constraints->size(); ++i) paths.push_back("constraints[" + std::to_string(i) + "].metric");
   for (const std::string& path : paths) {
-    const toml::node_view<const toml::node> node = study.document.at_path(path);
-    bool used = node.value<std::string>() == "settling_time" || path.starts_with("objective.weights");
-    if (const toml::array* a = node.as_array())
-      for (const toml::node& n : *a) used = used || n.value<std::string>() == "settling_time";
-    if (!node || !used) continue;
+    const auto node = study.document.at_path(path);
+    if (!node || !(path == "objective.weights.settling_time" || names_it(node))) continue;
     throw StudyError(NodeSubject(*node.node(), path, study.source.string()) +
                      ": settling_time is defined on transient roads only (bump, step, csv), and " + steady->first +
                      " runs on a " + RoadTypeName(steady->second) +

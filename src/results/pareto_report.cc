@@ -285,7 +285,7 @@ std::string ParetoReportMarkdown(const json& summary) {
     md << "## Knee\n\nFront point " << knee.value("point", 0L) << " (evaluation " << knee.value("evaluation", 0L)
        << "): `afcis simulate knee.toml` reproduces it. "
        << (knee.value("beats_passive", false)      ? "It beats the passive car in every objective."
-           : knee.value("dominated_by_passive", false) ? "**It is dominated by the passive car** (no front point beats it)."
+           : knee.value("dominated_by_passive", false) ? "**It is dominated by the passive car**: no front point beats the passive car, which is the better choice."
                                                        : "No front point beats the passive car in every objective: "
                                                          "the knee trades one against another.")
        << "\n\n";
