@@ -95,24 +95,26 @@ double Iso8608Road::SumCurvature(double t) const {
 }
 
 Iso8608Road::Fade Iso8608Road::FadeAt(double t) const {
-  if (t <= 0.0) return {0.0, 0.0, 0.0};
   const double k = std::numbers::pi / fade_in_;
   return {0.5 * (1.0 - std::cos(k * t)), 0.5 * k * std::sin(k * t), 0.5 * k * k * std::cos(k * t)};
 }
 
 double Iso8608Road::Height(double t) const {
   if (!Fading(t)) return SumHeight(t);
+  if (t <= 0.0) return 0.0;  // at rest before the road begins (+0, not -0 from w = 0)
   return FadeAt(t).w * SumHeight(t);
 }
 
 double Iso8608Road::Slope(double t) const {
   if (!Fading(t)) return SumSlope(t);
+  if (t <= 0.0) return 0.0;
   const Fade f = FadeAt(t);
   return f.w * SumSlope(t) + f.dw * SumHeight(t);
 }
 
 double Iso8608Road::Curvature(double t) const {
   if (!Fading(t)) return SumCurvature(t);
+  if (t <= 0.0) return 0.0;
   const Fade f = FadeAt(t);
   return f.w * SumCurvature(t) + 2.0 * f.dw * SumSlope(t) + f.ddw * SumHeight(t);
 }

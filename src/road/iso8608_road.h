@@ -67,7 +67,7 @@ class Iso8608Road {
   double SumHeight(double t) const;
   double SumSlope(double t) const;
   double SumCurvature(double t) const;
-  // Whether t is inside the fade (w < 1), and w, w', w'' there.
+  // Whether t is before the fade's end (w < 1), and w, w', w'' for 0 < t < T_f.
   bool Fading(double t) const { return fade_in_ > 0.0 && t < fade_in_; }
   struct Fade {
     double w, dw, ddw;  // -, 1/s, 1/s^2
