@@ -106,11 +106,16 @@ add_library(afcis_study STATIC ${AFCIS_STUDY_SOURCES})
 target_link_libraries(afcis_study PUBLIC afcis_tuners tomlplusplus::tomlplusplus
   nlohmann_json::nlohmann_json)
 
+# The engine: a study resolved at a point (docs/model.md "Derived values"), for every kind and front end.
+file(GLOB AFCIS_ENGINE_SOURCES CONFIGURE_DEPENDS src/engine/*.cc)
+add_library(afcis_engine STATIC ${AFCIS_ENGINE_SOURCES})
+target_link_libraries(afcis_engine PUBLIC afcis_study)
+
 # Results: run folders, the SQLite catalogue, CSV/JSON/gnuplot/markdown writers, progress.
 file(GLOB AFCIS_RESULTS_SOURCES CONFIGURE_DEPENDS src/results/*.cc)
 add_library(afcis_results STATIC ${AFCIS_RESULTS_SOURCES})
 target_compile_definitions(afcis_results PUBLIC AFCIS_VERSION="${PROJECT_VERSION}")
-target_link_libraries(afcis_results PUBLIC afcis_study SQLite::SQLite3)
+target_link_libraries(afcis_results PUBLIC afcis_engine SQLite::SQLite3)
 
 # Parallel execution across processes: the MPI task farm and its wire format.
 file(GLOB AFCIS_PARALLEL_SOURCES CONFIGURE_DEPENDS src/parallel/*.cc)

@@ -23,6 +23,7 @@ LAYERS = [
     ("objectives", ["objectives"]),
     ("tuners", ["tuners"]),
     ("study", ["src/study"]),
+    ("engine", ["src/engine"]),
     ("results", ["src/results"]),
     ("parallel", ["src/parallel"]),
     ("commands", ["src/app"]),

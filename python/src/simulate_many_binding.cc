@@ -21,6 +21,7 @@
 #include "base/number_text.h"
 #include "base/parallel_for.h"
 #include "bindings.h"
+#include "engine/study_point.h"
 #include "interruptible.h"
 #include "py_study.h"
 #include "study/study_error.h"
@@ -135,8 +136,10 @@ Points ReadPoints(const Study& study, const py::dict& points) {
                                 PointParametersJson(p.spec.variables, p.u[i]);
     SimulationConfig config;
     try {
-      config = PointConfig(study.config, p.spec.variables, p.u[i]);
+      config = ConfigAtPoint(study, SweepPoint(p.spec.variables, p.u[i], study.config.road.type));
     } catch (const StudyError& e) {
+      throw StudyError(subject + ": " + e.what());
+    } catch (const DesignError& e) {
       throw StudyError(subject + ": " + e.what());
     }
     if (auto conflict = FindKeyConflict(config, study.psd))

@@ -6,6 +6,7 @@
 
 #include "app/tune_problem.h"
 #include "base/parallel_for.h"
+#include "engine/study_point.h"
 #include "objectives/simulate_metrics.h"
 #include "sim/batch_simulator.h"
 
@@ -28,8 +29,8 @@ std::vector<CompositeObjective> ObjectivesOf(const ParetoSpec& spec, const PsdOp
 
 }  // namespace
 
-ParetoProblem::ParetoProblem(const Study& study, std::optional<std::uint64_t> seed)
-    : spec(SpecWith(study, seed)), objectives(ObjectivesOf(spec, study.psd)), psd_(study.psd) {
+ParetoProblem::ParetoProblem(const Study& base, std::optional<std::uint64_t> seed)
+    : study(base), spec(SpecWith(study, seed)), objectives(ObjectivesOf(spec, study.psd)), psd_(study.psd) {
   for (const NamedStudy& s : spec.tune.scenarios) roads_.push_back(MakeSimulationRoad(s.study.config));
   road_varies_ = std::any_of(spec.tune.variables.begin(), spec.tune.variables.end(),
                              [](const SearchVariable& v) { return KeyChangesSimulationRoad(v.name); });
@@ -82,8 +83,17 @@ std::vector<MooValue> ParetoProblem::Evaluate(const std::vector<std::vector<doub
   const std::size_t n = xs.size(), scenarios = spec.tune.scenarios.size();
   // configs[s][i]: point i on scenario s.
   std::vector<std::vector<SimulationConfig>> configs(scenarios);
-  for (const std::vector<double>& x : xs) {
-    std::vector<SimulationConfig> c = ApplyVariables(spec.tune.scenarios, spec.tune.variables, x);
+  // A point without a valid design runs the scenario's own configuration in its
+  // lane (so the batches keep their shape) and is reported as not simulated.
+  std::vector<bool> no_design(n, false);
+  for (std::size_t i = 0; i < n; ++i) {
+    std::vector<SimulationConfig> c;
+    try {
+      c = ScenarioConfigsAtPoint(study, spec.tune.scenarios, SearchPoint(spec.tune.variables, xs[i]));
+    } catch (const DesignError&) {
+      no_design[i] = true;
+      for (const NamedStudy& s : spec.tune.scenarios) c.push_back(s.study.config);
+    }
     for (std::size_t s = 0; s < scenarios; ++s) configs[s].push_back(std::move(c[s]));
   }
   std::vector<std::vector<ScenarioOutcome>> runs(n, std::vector<ScenarioOutcome>(scenarios));
@@ -106,14 +116,15 @@ std::vector<MooValue> ParetoProblem::Evaluate(const std::vector<std::vector<doub
     });
   }
   std::vector<MooValue> values;
-  for (const std::vector<ScenarioOutcome>& r : runs) values.push_back(ValueOf(r));
+  for (std::size_t i = 0; i < n; ++i) {
+    if (no_design[i]) runs[i].assign(scenarios, {{}, NoDesignOutcome()});
+    values.push_back(ValueOf(runs[i]));
+  }
   return values;
 }
 
 Study ParetoPointStudy(const Study& study, const ParetoSpec& spec, const std::vector<double>& x) {
-  Study base = study;
-  base.document.erase("pareto");
-  return TunedStudy(base, spec.tune, x);
+  return TunedStudy(study, spec.tune, x);
 }
 
 }  // namespace afcis

@@ -27,6 +27,7 @@ class ParetoProblem {
   ParetoProblem(const ParetoProblem&) = delete;
   ParetoProblem& operator=(const ParetoProblem&) = delete;
 
+  const Study study;  // the base study every point is resolved on (engine/study_point.h)
   const ParetoSpec spec;
   const std::vector<CompositeObjective> objectives;
   MooProblem problem;

@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 
+#include "engine/study_point.h"
 #include "results/atomic_file.h"
 #include "road/road.h"
 #include "results/gnuplot.h"
@@ -171,9 +172,22 @@ bool RoadVaries(const SweepSpec& spec) {
                      [](const SweepVariable& v) { return KeyChangesSimulationRoad(v.path); });
 }
 
+// What is wrong with the configuration of the point u, if anything: a relation
+// between keys, or a derived design value out of range at the point.
+std::optional<std::string> PointProblem(const Study& study, const SweepSpec& spec, const std::vector<double>& u) {
+  try {
+    const auto conflict =
+        FindKeyConflict(ConfigAtPoint(study, SweepPoint(spec.variables, u, study.config.road.type)), study.psd);
+    if (!conflict) return std::nullopt;
+    return conflict->key + " = " + FormatNumber(conflict->value) + ": " + conflict->requirement;
+  } catch (const DesignError& e) {
+    return std::string(e.what());
+  }
+}
+
 // Refuses bad points before running any (Nyquist, bands): bad input, not a
 // failed run. Walks the design in blocks on the run's threads without keeping
-// its points (~1.2 us a point on one thread, most of it PointConfig's key
+// its points (~1.2 us a point on one thread, most of it the key
 // lookups) and names the lowest bad index, whatever the thread count. Ctrl-C
 // stops the walk: the run then computes nothing and ends interrupted.
 void CheckSweepPoints(const Study& study, const SweepSpec& spec, const DesignGenerator& design,
@@ -185,7 +199,7 @@ void CheckSweepPoints(const Study& study, const SweepSpec& spec, const DesignGen
     if (ctx.Interrupted() || b * kBlock > first_bad.load()) return;
     bool found = false;
     design.ForEach(b * kBlock, std::min(n, (b + 1) * kBlock), [&](long i, const std::vector<double>& u) {
-      if (found || !FindKeyConflict(PointConfig(study.config, spec.variables, u), study.psd)) return;
+      if (found || !PointProblem(study, spec, u)) return;
       found = true;
       for (long seen = first_bad.load(); i < seen && !first_bad.compare_exchange_weak(seen, i);) {}
     });
@@ -193,10 +207,8 @@ void CheckSweepPoints(const Study& study, const SweepSpec& spec, const DesignGen
   if (first_bad.load() == n) return;
   const long i = first_bad.load();
   const std::vector<double> u = design.Point(i);
-  const auto conflict = FindKeyConflict(PointConfig(study.config, spec.variables, u), study.psd);
   throw StudyError(study.source.string() + ": sweep point " + std::to_string(i) + " " +
-                   PointParametersJson(spec.variables, u) + ": " + conflict->key + " = " +
-                   FormatNumber(conflict->value) + ": " + conflict->requirement);
+                   PointParametersJson(spec.variables, u) + ": " + *PointProblem(study, spec, u));
 }
 
 }  // namespace
@@ -212,7 +224,8 @@ std::vector<EvaluationRow> EvaluateSweepChunk(const Study& study, const SweepSpe
 std::vector<EvaluationRow> EvaluateSweepChunk(const Study& study, const SweepSpec& spec, const SweepChunk& points) {
   const std::vector<long>& chunk = points.index;
   std::vector<SimulationConfig> configs;
-  for (const std::vector<double>& u : points.u) configs.push_back(PointConfig(study.config, spec.variables, u));
+  for (const std::vector<double>& u : points.u)
+    configs.push_back(ConfigAtPoint(study, SweepPoint(spec.variables, u, study.config.road.type)));
   std::vector<EvaluationRow> rows;
   // Points that leave the passive baseline alone share one objective (one passive
   // simulation per chunk); a point that changes it gets its own.

@@ -34,7 +34,8 @@ namespace {
 
 // Every scenario as two simulate studies, scenarios/<name>/initial.toml and
 // tuned.toml, and their outputs beside them: the numbers the report gives.
-std::vector<ScenarioResult> SimulateScenarios(const TuneSpec& spec, const std::vector<double>& best,
+std::vector<ScenarioResult> SimulateScenarios(const Study& study, const TuneSpec& spec,
+                                              const std::vector<double>& best,
                                               const std::vector<double>& initial, const fs::path& dir) {
   std::vector<ScenarioResult> out;
   std::set<std::string> used;
@@ -46,7 +47,7 @@ std::vector<ScenarioResult> SimulateScenarios(const TuneSpec& spec, const std::v
     ScenarioResult r{s.name, s.overrides, sub, RoadTypeName(s.study.config.road.type), {}, {}};
     for (const auto& [label, x, metrics] :
          {std::tuple{"initial", &initial, &r.initial}, std::tuple{"tuned", &best, &r.tuned}}) {
-      const Study one = TunedStudy(s.study, spec, *x);
+      const Study one = TunedStudy(study, spec, *x, &s.study);
       WriteFileAtomically(dir / sub / (std::string(label) + ".toml"), ResolvedStudyToml(one));
       *metrics = RunSimulate(one, dir / sub / label).metrics;
     }
@@ -55,10 +56,11 @@ std::vector<ScenarioResult> SimulateScenarios(const TuneSpec& spec, const std::v
   return out;
 }
 
-std::vector<RunWarning> TuneWarnings(const TuneReportInputs& in, std::size_t evaluations) {
+std::vector<RunWarning> TuneWarnings(const Study& study, const TuneReportInputs& in,
+                                     std::size_t evaluations) {
   std::vector<RunWarning> w = BoundWarnings(in.spec.variables, in.result.best_x);
   for (std::size_t i = 0; i < in.scenarios.size(); ++i) {
-    const Study one = TunedStudy(in.spec.scenarios[i].study, in.spec, in.result.best_x);
+    const Study one = TunedStudy(study, in.spec, in.result.best_x, &in.spec.scenarios[i].study);
     for (RunWarning& m : MetricWarnings("tuned, scenario `" + in.scenarios[i].name + "`", in.scenarios[i].tuned,
                                         one.config))
       w.push_back(std::move(m));
@@ -167,10 +169,10 @@ nlohmann::json RunTune(const Study& study, const RunContext& ctx, Catalog& catal
   report.restored = recall.Total();
   report.study_road = RoadTypeName(study.config.road.type);
   report.scenarios_given = static_cast<bool>(study.document.at_path("objective.scenarios"));
-  report.scenarios = SimulateScenarios(spec, result.best_x, x_initial, dir);
+  report.scenarios = SimulateScenarios(study, spec, result.best_x, x_initial, dir);
   report.controller_initial = ControllerJson(initial.config);
   report.controller_tuned = controller_tuned;
-  report.warnings = TuneWarnings(report, result.history.size());
+  report.warnings = TuneWarnings(study, report, result.history.size());
   return TuneSummaryJson(report);
 }
 

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "base/number_text.h"
+#include "engine/study_point.h"
 #include "results/tune_report.h"
 
 namespace afcis {
@@ -40,26 +41,29 @@ std::vector<Scenario> ScenariosOf(const TuneSpec& spec) {
 
 }  // namespace
 
-TuneProblem::TuneProblem(const Study& study, std::optional<std::uint64_t> seed, int jobs)
-    : spec(SpecWith(study, seed, jobs)), objective(spec.objective, ScenariosOf(spec), study.psd) {
+TuneProblem::TuneProblem(const Study& base, std::optional<std::uint64_t> seed, int jobs)
+    : study(base), spec(SpecWith(study, seed, jobs)), objective(spec.objective, ScenariosOf(spec), study.psd) {
   problem.constraint_count = static_cast<int>(spec.objective.constraints.size());
   problem.evaluate = [this, per = ScenarioHistoryMetrics(spec.objective)](std::span<const double> x) {
-    const Evaluation e = objective.Evaluate(ApplyVariables(spec.scenarios, spec.variables, x));
+    const Evaluation e = EvaluateAtPoint(study, spec, objective, x);
     return ProblemValue{e.objective, e.constraints, e.diverged_scenarios > 0, HistoryExtras(e, per)};
   };
 }
 
-// The study with the tuned values, as a simulate study (deferred sections dropped).
-Study TunedStudy(const Study& study, const TuneSpec& spec, const std::vector<double>& x) {
-  Study tuned = study;
-  for (const char* section : {"tune", "objective", "constraints", "variants", "compare", "sweep"})
-    tuned.document.erase(section);
-  std::vector<std::string> overrides{"study.kind=\"simulate\""};
-  for (std::size_t i = 0; i < x.size(); ++i)
-    overrides.push_back(spec.variables[i].name + "=" + FormatNumber(x[i]));
-  toml::table doc = tuned.document;
-  for (const std::string& o : overrides) ApplyOverride(doc, o);
-  return InterpretStudy(std::move(doc), study.source.string(), study.base_dir);
+Study TunedStudy(const Study& study, const TuneSpec& spec, const std::vector<double>& x,
+                 const Study* scenario) {
+  return StudyAtPoint(study, SearchPoint(spec.variables, x), scenario);
+}
+
+Evaluation EvaluateAtPoint(const Study& study, const TuneSpec& spec, const CompositeObjective& objective,
+                           std::span<const double> x) {
+  std::vector<SimulationConfig> configs;
+  try {
+    configs = ScenarioConfigsAtPoint(study, spec.scenarios, SearchPoint(spec.variables, x));
+  } catch (const DesignError&) {
+    return objective.Score(std::vector<ScenarioOutcome>(spec.scenarios.size(), {{}, NoDesignOutcome()}));
+  }
+  return objective.Evaluate(configs);
 }
 
 }  // namespace afcis

@@ -23,12 +23,20 @@ class TuneProblem {
   TuneProblem(const TuneProblem&) = delete;
   TuneProblem& operator=(const TuneProblem&) = delete;
 
+  const Study study;  // the base study every point is resolved on (engine/study_point.h)
   const TuneSpec spec;
   const CompositeObjective objective;
   SearchProblem problem;
 };
 
-// The study with the tuned values, as a simulate study (deferred sections dropped).
-Study TunedStudy(const Study& study, const TuneSpec& spec, const std::vector<double>& x);
+// The study at the point x (StudyAtPoint): the base study's own, or with
+// `scenario` one of spec.scenarios, as a simulate study with every derived value explicit.
+Study TunedStudy(const Study& study, const TuneSpec& spec, const std::vector<double>& x,
+                 const Study* scenario = nullptr);
+
+// Each scenario's run at the point x; a point without a valid design is not
+// simulated (NoDesignOutcome in every scenario).
+Evaluation EvaluateAtPoint(const Study& study, const TuneSpec& spec, const CompositeObjective& objective,
+                           std::span<const double> x);
 
 }  // namespace afcis

@@ -1,6 +1,7 @@
 // Why a simulation stopped early (docs/model.md section 5): the state turned
 // non-finite, the load pressure left |pl| <= kPressureBoundFactor * Ps, or
-// CVODE failed. Steppers and checks return kNone when all is well.
+// CVODE failed; kNoDesign: the point had no valid design and was not simulated.
+// Steppers and checks return kNone when all is well.
 #pragma once
 
 #include <string_view>
@@ -23,6 +24,7 @@ enum class SimulationFault {
   kCvodeRightHandSide,
   kCvodeReinit,
   kCvodeOther,
+  kNoDesign,  // not simulated: a derived design value is invalid at this point
 };
 
 // The fault in words, as reports and summary.json give it ("" for kNone).
@@ -39,6 +41,7 @@ constexpr std::string_view FaultName(SimulationFault fault) {
     case SimulationFault::kCvodeLinearSolve: return "CVODE: linear solve failed (CV_LSOLVE_FAIL)";
     case SimulationFault::kCvodeRightHandSide: return "CVODE: right-hand side failed (CV_RHSFUNC_FAIL)";
     case SimulationFault::kCvodeReinit: return "CVODE: re-initialisation failed";
+    case SimulationFault::kNoDesign: return "no valid design at this point (a derived shaper value out of range)";
     case SimulationFault::kCvodeOther: break;
   }
   return "CVODE: solver failure";

@@ -19,7 +19,7 @@
 #include "study/toml_shape.h"
 #include "study/study_keys.h"
 #include "study/toml_text.h"
-#include "tuners/closed_loop_shaper.h"
+#include "study/design_rule.h"
 
 namespace afcis {
 namespace {
@@ -146,7 +146,6 @@ class StudyReader {
     ReadSection("metrics", {});
     DeriveDefaults();
     LoadCsvRoad();
-    ApplyClosedLoopDesign();
     CheckRelations();
     return std::move(study_);
   }
@@ -287,38 +286,22 @@ class StudyReader {
     return table != nullptr && table->get(key) != nullptr;
   }
 
+  // The design rule (design_rule.h) on the keys the study leaves out.
   void DeriveDefaults() {
-    SimulationConfig& c = study_.config;
-    if (!Given("controller", "mass_estimate")) {
-      c.controller.mass_estimate = c.vehicle.sprung_mass;
-      study_.derived["controller.mass_estimate"] = "derived from vehicle.sprung_mass";
+    DerivedKeys& d = study_.derived_keys;
+    d.mass_estimate = !Given("controller", "mass_estimate");
+    d.shaper_frequency = !Given("shaper", "frequency");
+    d.shaper_damping = !Given("shaper", "damping");
+    try {
+      ApplyDesignRule(study_.config, d);
+    } catch (const DesignError& e) {
+      const toml::node* node = study_.config.shaper.design == ShaperDesign::kClosedLoop
+                                   ? Lookup(study_.document, "shaper.design")
+                                   : nullptr;
+      throw StudyError((node != nullptr ? Location(*node, source_name_) : source_name_) + ": " +
+                       e.what());
     }
-    const double kp = c.controller.kp, kd = c.controller.kd, ms = c.vehicle.sprung_mass;
-    ShaperMode& mode = c.shaper.primary;
-    // A closed-loop design sets the mode itself (ApplyClosedLoopDesign).
-    const bool shaped = mode.type != ShaperType::kNone &&
-                        c.shaper.design != ShaperDesign::kClosedLoop;
-    if (!Given("shaper", "frequency")) {
-      const double f = std::sqrt(kp / ms) / (2 * std::numbers::pi);
-      if (shaped && !(f > 0))
-        throw StudyError(source_name_ + ": shaper.frequency, derived as sqrt(kp / ms) / (2 pi) = " +
-                         FormatNumber(f) + " Hz from controller.kp = " + FormatNumber(kp) +
-                         " N/m, must be > 0: set shaper.frequency");
-      if (f > 0) mode.frequency = f;
-      study_.derived["shaper.frequency"] =
-          "derived from controller.kp, vehicle.sprung_mass: sqrt(kp / ms) / (2 pi)";
-    }
-    if (!Given("shaper", "damping")) {
-      const double zeta = kp > 0 ? kd / (2 * std::sqrt(kp * ms)) : 0.0;
-      if (shaped && !(zeta >= 0 && zeta < 1))
-        throw StudyError(source_name_ + ": shaper.damping, derived as kd / (2 sqrt(kp ms)) = " +
-                         FormatNumber(zeta) + " from controller.kp = " + FormatNumber(kp) +
-                         " N/m and controller.kd = " + FormatNumber(kd) +
-                         " N s/m, must be < 1: set shaper.damping");
-      if (zeta >= 0 && zeta < 1) mode.damping = zeta;
-      study_.derived["shaper.damping"] =
-          "derived from controller.kp, controller.kd, vehicle.sprung_mass: kd / (2 sqrt(kp ms))";
-    }
+    study_.derived = DerivationNotes(study_.config, d, /*at_point=*/false);
   }
 
   void LoadCsvRoad() {
@@ -347,22 +330,6 @@ class StudyReader {
       road.csv_height = std::move(csv.values[*height]);
     } catch (const StudyError& e) {
       Fail(*path_node, "road.path", e.what());
-    }
-  }
-
-  // shaper.design = "closed_loop", once every controller and plant key is set.
-  void ApplyClosedLoopDesign() {
-    try {
-      if (ApplyShaperDesign(study_.config)) {
-        const std::string how = "derived from the linearised closed loop (shaper.design = \"closed_loop\")";
-        study_.derived["shaper.frequency"] = how;
-        study_.derived["shaper.damping"] = how;
-      }
-    } catch (const std::invalid_argument& e) {
-      const toml::node* node = Lookup(study_.document, "shaper.design");
-      throw StudyError((node != nullptr ? NodeSubject(*node, "shaper.design", source_name_)
-                                        : source_name_ + ": shaper.design") +
-                       ": " + e.what());
     }
   }
 

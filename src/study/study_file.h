@@ -11,13 +11,14 @@
 // defaults of the keys the study leaves out (below), the relations between
 // keys (Nyquist, bands, trace size) last.
 //
-// Derived defaults follow the study's own car and gains:
+// Derived defaults follow the study's own car and gains (study/design_rule.h):
 //   controller.mass_estimate = vehicle.sprung_mass
 //   shaper.frequency = sqrt(kp / ms) / (2 pi),  shaper.damping = kd / (2 sqrt(kp ms))
-// (the closed-loop body mode that AFC leaves when M' = ms). They are derived
-// once, when the study is read: a tuning or sweep variable that changes kp
-// later does not move the shaper; a variant or scenario is a study of its own
-// and derives its own.
+// (the closed-loop body mode that AFC leaves when M' = ms), or the linearised
+// loop's body mode with shaper.design = "closed_loop". Study::config holds them
+// evaluated at the study's own values; Study::derived_keys says which keys are
+// derived, so that every point of a run evaluates them again at that point
+// (engine/study_point.h). A variant is a study of its own and derives its own.
 //
 // Overrides ("--set key=value") are inserted into the parsed document before it
 // is interpreted, so they are validated exactly like file values. The value is
@@ -37,6 +38,7 @@
 #include <string_view>
 #include <vector>
 
+#include "study/design_rule.h"
 #include "study/study_meta.h"
 #include "objectives/metrics.h"
 #include "sim/simulation_config.h"
@@ -63,6 +65,7 @@ struct Study {
   // Keys the study does not set whose default follows from other keys, with
   // how: "controller.mass_estimate" -> "derived from vehicle.sprung_mass".
   std::map<std::string, std::string> derived;
+  DerivedKeys derived_keys;  // the same keys, for the design rule at a point
   // What the overrides changed beyond their own keys: the base road keys an
   // override of road.type dropped ("road.height = 0.05 dropped: ...").
   std::vector<std::string> notes;

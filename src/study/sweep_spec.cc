@@ -85,21 +85,23 @@ SweepSpec ReadSweepSpec(const Study& study) {
   return spec;
 }
 
-SimulationConfig PointConfig(const SimulationConfig& base, const std::vector<SweepVariable>& variables,
-                             const std::vector<double>& u) {
-  SimulationConfig c = base;
+PointValues SweepPoint(const std::vector<SweepVariable>& variables, const std::vector<double>& u,
+                       RoadType road) {
+  PointValues point;
+  point.reserve(variables.size());
   for (std::size_t i = 0; i < variables.size(); ++i) {
     const SweepVariable& v = variables[i];
     if (v.choices.empty()) {
-      SetNumber(c, v.path, ValueAt(v, u[i]));
-    } else {
-      const std::string& choice = v.choices[ChoiceAt(v, u[i])];
-      const KeySpec* key = FindKey(v.path, c.road.type);
-      if (key && key->Numeric()) SetNumber(c, v.path, std::stod(choice));
-      else SetText(c, v.path, choice);
+      point.push_back({v.path, ValueAt(v, u[i]), {}});
+      continue;
     }
+    const std::string& choice = v.choices[ChoiceAt(v, u[i])];
+    const KeySpec* key = FindKey(v.path, road);
+    if (key && key->Numeric()) point.push_back({v.path, std::stod(choice), {}});
+    else point.push_back({v.path, 0, choice});
+    if (v.path == "road.type") road = RoadTypeFromName(choice).value_or(road);  // for later keys
   }
-  return c;
+  return point;
 }
 
 std::string PointParametersJson(const std::vector<SweepVariable>& variables, const std::vector<double>& u) {

@@ -15,6 +15,7 @@
 
 #include "study/study_file.h"
 #include "objectives/composite_objective.h"
+#include "study/point_values.h"
 #include "tuners/sweep_design.h"
 
 namespace afcis {
@@ -29,9 +30,11 @@ struct SweepSpec {
 
 SweepSpec ReadSweepSpec(const Study& study);
 
-// Point i's configuration: the study with the design's coordinates applied.
-SimulationConfig PointConfig(const SimulationConfig& base, const std::vector<SweepVariable>& variables,
-                             const std::vector<double>& u);
+// The design's coordinates u of a point as study keys and values (engine/study_point.h
+// resolves the study there). `road` is the base study's road type (a choice of a
+// numeric road key is a number).
+PointValues SweepPoint(const std::vector<SweepVariable>& variables, const std::vector<double>& u,
+                       RoadType road);
 
 // {"controller.mass_estimate": 217.5, "shaper.type": "zvd"}, as stored per point.
 std::string PointParametersJson(const std::vector<SweepVariable>& variables, const std::vector<double>& u);

@@ -135,17 +135,11 @@ TuneSpec ReadTuneSpec(const Study& study) {
   return spec;
 }
 
-std::vector<SimulationConfig> ApplyVariables(const std::vector<NamedStudy>& scenarios,
-                                             const std::vector<SearchVariable>& variables,
-                                             std::span<const double> x) {
-  std::vector<SimulationConfig> out;
-  out.reserve(scenarios.size());
-  for (const NamedStudy& s : scenarios) {
-    SimulationConfig c = s.study.config;
-    for (std::size_t i = 0; i < variables.size(); ++i) SetNumber(c, variables[i].name, x[i]);
-    out.push_back(std::move(c));
-  }
-  return out;
+PointValues SearchPoint(const std::vector<SearchVariable>& variables, std::span<const double> x) {
+  PointValues point;
+  point.reserve(variables.size());
+  for (std::size_t i = 0; i < variables.size(); ++i) point.push_back({variables[i].name, x[i], {}});
+  return point;
 }
 
 }  // namespace afcis

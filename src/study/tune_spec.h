@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "study/point_values.h"
 #include "study/study_file.h"
 #include "study/study_variants.h"
 #include "objectives/composite_objective.h"
@@ -33,9 +34,8 @@ std::vector<NamedStudy> ReadScenarios(const Study& study);
 // Everything a tune study needs; every error is a StudyError with its place.
 TuneSpec ReadTuneSpec(const Study& study);
 
-// Scenario configurations with the variables set to x (SetNumber by path).
-std::vector<SimulationConfig> ApplyVariables(const std::vector<NamedStudy>& scenarios,
-                                             const std::vector<SearchVariable>& variables,
-                                             std::span<const double> x);
+// The point x of the search: each variable's key and value (engine/study_point.h
+// resolves the study there).
+PointValues SearchPoint(const std::vector<SearchVariable>& variables, std::span<const double> x);
 
 }  // namespace afcis

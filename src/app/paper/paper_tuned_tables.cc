@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "base/number_text.h"
+#include "engine/study_point.h"
 #include "objectives/composite_objective.h"
 #include "results/report_table.h"
 #include "results/summary_json.h"
@@ -29,12 +30,16 @@ Tuned TuneForModeLevel(const Study& study, std::vector<SearchVariable> variables
   spec.terms = {{*FindMetric("mode_psd_db"), 1.0}};
   spec.normalise = false;
   spec.constraints = {{*FindMetric("max_susp_defl"), study.config.vehicle.deflection_limit}};
-  const std::vector<NamedStudy> scenarios{{"nominal", json::object(), study}};
   const CompositeObjective objective(spec, {{"nominal", study.config}}, study.psd);
   SearchProblem problem;
   problem.constraint_count = 1;
   problem.evaluate = [&](std::span<const double> x) {
-    const Evaluation e = objective.Evaluate(ApplyVariables(scenarios, variables, x));
+    Evaluation e;
+    try {
+      e = objective.Evaluate({ConfigAtPoint(study, SearchPoint(variables, x))});
+    } catch (const DesignError&) {
+      e = objective.Score({{{}, NoDesignOutcome()}});
+    }
     return ProblemValue{e.objective, e.constraints, e.diverged_scenarios > 0, {}};
   };
   SearchSettings s;
@@ -51,10 +56,7 @@ Tuned TuneForModeLevel(const Study& study, std::vector<SearchVariable> variables
   t.x = r.best_x;
   t.feasible = r.best.feasible;
   t.evaluations = static_cast<long>(r.history.size());
-  std::vector<std::string> overrides;
-  for (std::size_t i = 0; i < variables.size(); ++i)
-    overrides.push_back(variables[i].name + "=" + FormatNumber(t.x[i]));
-  t.metrics = SimulateTraceMetrics(WithOverrides(study, overrides));
+  t.metrics = SimulateTraceMetrics(StudyAtPoint(study, SearchPoint(variables, t.x)));
   return t;
 }
 
