@@ -172,8 +172,9 @@ int Run(const Options& o, bool seed_given, const afcis::MpiSession& mpi) {
 int Validate(const Options& o) {
   const Study study = afcis::LoadStudy(o.study, o.overrides);
   const int jobs = o.jobs > 0 ? o.jobs : afcis::DefaultJobs();
+  const afcis::SectionReadLog reads;  // every key the checks' readers use, defaults included
   afcis::CheckStudyBeforeRun(study, jobs, MemoryLimit(o));
-  std::cout << afcis::ResolvedStudyToml(study)
+  std::cout << afcis::ResolvedStudyToml(study, &reads.reads())
             << afcis::EstimateText(study, afcis::EstimateRun(study, jobs), MemoryLimit(o));
   return 0;
 }

@@ -34,13 +34,35 @@ double StepsPerSimulation(const SimulationConfig& c) {
   return static_cast<double>(c.SampleCount()) * c.simulation.substeps;
 }
 
-// A tune's scenarios x evaluations, and the traces its threads hold at once.
-RunEstimate TuneEstimate(const TuneSpec& spec, const Study& study, int jobs, double subproblems) {
+// A tune's scenarios x evaluations, and the traces its threads hold at once;
+// each scenario with its own duration, rate and substeps.
+RunEstimate TuneEstimate(const TuneSpec& spec, int jobs, double subproblems) {
   RunEstimate e;
   const double scenarios = static_cast<double>(spec.scenarios.size());
-  e.simulations = subproblems * static_cast<double>(spec.search.max_evals) * spec.search.starts * scenarios +
-                  scenarios;  // + the passive baseline of each scenario
-  e.bytes = jobs * scenarios * TraceBytes(study.config);
+  double steps_per_evaluation = 0, bytes_per_evaluation = 0;
+  for (const NamedStudy& s : spec.scenarios) {
+    steps_per_evaluation += StepsPerSimulation(s.study.config);
+    bytes_per_evaluation += TraceBytes(s.study.config);
+    e.max_samples = std::max(e.max_samples, s.study.config.SampleCount() + 1);
+  }
+  const double evaluations = subproblems * static_cast<double>(spec.search.max_evals) * spec.search.starts;
+  e.simulations = evaluations * scenarios + scenarios;  // + the passive baseline of each scenario
+  e.steps = (evaluations + 1) * steps_per_evaluation;
+  e.bytes = jobs * bytes_per_evaluation;
+  return e;
+}
+
+// The variants, each with its own duration and rate, and the automatic passive car.
+RunEstimate CompareEstimate(const CompareSpec& spec, const Study& study) {
+  RunEstimate e;
+  std::vector<const SimulationConfig*> configs{&study.config};
+  for (const NamedStudy& v : spec.variants) configs.push_back(&v.study.config);
+  for (const SimulationConfig* c : configs) {
+    e.simulations += 1;
+    e.steps += StepsPerSimulation(*c);
+    e.bytes += TraceBytes(*c);
+    e.max_samples = std::max(e.max_samples, c->SampleCount() + 1);
+  }
   return e;
 }
 
@@ -170,7 +192,9 @@ std::string Bytes(double b) {
 // "3 simulations of 1001 samples"; a frequency study's sine records differ in length.
 std::string SimulationsText(const Study& study, const RunEstimate& e) {
   if (study.meta.kind == StudyKind::kFrequency) return Count(e.simulations) + " simulations of different lengths";
-  return Count(e.simulations) + " simulations of " + std::to_string(study.config.SampleCount() + 1) + " samples";
+  const long own = study.config.SampleCount() + 1;
+  if (e.max_samples > own) return Count(e.simulations) + " simulations of up to " + std::to_string(e.max_samples) + " samples";
+  return Count(e.simulations) + " simulations of " + std::to_string(own) + " samples";
 }
 
 }  // namespace
@@ -183,20 +207,20 @@ RunEstimate EstimateRun(const Study& study, int jobs) {
       e.simulations = 1;
       e.bytes = 2 * TraceBytes(study.config);  // the trace and its noisy copy
       break;
-    case StudyKind::kCompare:
-      e.simulations = static_cast<double>(ReadCompareSpec(study).variants.size()) + 1;
-      e.bytes = e.simulations * TraceBytes(study.config);
-      break;
-    case StudyKind::kTune: e = TuneEstimate(ReadTuneSpec(study), study, jobs, 1); break;
+    case StudyKind::kCompare: e = CompareEstimate(ReadCompareSpec(study), study); break;
+    case StudyKind::kTune: e = TuneEstimate(ReadTuneSpec(study), jobs, 1); break;
     case StudyKind::kPareto: {
       const ParetoSpec spec = ReadParetoSpec(study);
       const double subproblems = spec.method == ParetoMethod::kEpsilon
                                      ? static_cast<double>(spec.objectives.size()) + spec.points
                                      : 0;
-      e = TuneEstimate(spec.tune, study, jobs, subproblems);
-      if (spec.method != ParetoMethod::kEpsilon)
-        e.simulations += static_cast<double>(spec.population.islands) * spec.population.population *
-                         (spec.population.generations + 1) * spec.tune.scenarios.size();
+      e = TuneEstimate(spec.tune, jobs, subproblems);
+      if (spec.method != ParetoMethod::kEpsilon) {
+        const double points = static_cast<double>(spec.population.islands) * spec.population.population *
+                              (spec.population.generations + 1);
+        e.simulations += points * spec.tune.scenarios.size();
+        e.steps *= points + 1;  // without subproblems, e.steps is one evaluation's
+      }
       break;
     }
     case StudyKind::kSweep: e = SweepEstimate(ReadSweepSpec(study), study, jobs); break;
@@ -212,7 +236,8 @@ RunEstimate EstimateRun(const Study& study, int jobs) {
       break;
     }
   }
-  if (study.meta.kind != StudyKind::kFrequency) e.steps = e.simulations * StepsPerSimulation(study.config);
+  if (e.steps == 0 && study.meta.kind != StudyKind::kFrequency)
+    e.steps = e.simulations * StepsPerSimulation(study.config);
   return e;
 }
 

@@ -25,6 +25,7 @@ struct RunEstimate {
   double simulations = 0;  // at most (a tune may converge early)
   double steps = 0;        // integrator steps in all
   double bytes = 0;        // peak memory of the run's own data
+  long max_samples = 0;    // the longest simulation's samples (scenarios and variants have their own)
 };
 
 RunEstimate EstimateRun(const Study& study, int jobs);

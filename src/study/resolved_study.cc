@@ -1,5 +1,6 @@
 #include "study/resolved_study.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <optional>
 #include <sstream>
@@ -26,9 +27,63 @@ void MakeRoadPathsAbsolute(toml::node& node, const std::filesystem::path& base_d
   }
 }
 
+// "tune.variables[0]" -> "[[tune.variables]]", "tune" -> "[tune]".
+std::string TableHeader(const std::string& table) {
+  const std::size_t bracket = table.find('[');
+  return bracket == std::string::npos ? "[" + table + "]" : "[[" + table.substr(0, bracket) + "]]";
+}
+
+// The deferred sections as the readers read them, then the arrays of tables of
+// `deferred` that no reader recorded, as they were.
+std::string ReadSectionsToml(const std::vector<SectionRead>& reads, const toml::table& deferred) {
+  std::ostringstream out;
+  std::vector<std::string> tables;
+  std::vector<std::string> sections;  // the top-level names, in the order first read
+  auto section_of = [](const std::string& table) { return table.substr(0, table.find_first_of(".[")); };
+  for (const SectionRead& r : reads) {
+    if (std::find(tables.begin(), tables.end(), r.table) == tables.end()) tables.push_back(r.table);
+    if (std::find(sections.begin(), sections.end(), section_of(r.table)) == sections.end())
+      sections.push_back(section_of(r.table));
+  }
+  // A section before its sub-tables ([objective] before [objective.weights]).
+  auto rank = [&](const std::string& table) {
+    const std::string top = section_of(table);
+    return std::pair(std::find(sections.begin(), sections.end(), top) - sections.begin(), table != top);
+  };
+  std::stable_sort(tables.begin(), tables.end(),
+                   [&](const std::string& a, const std::string& b) { return rank(a) < rank(b); });
+  for (const std::string& table : tables) {
+    out << "\n" << TableHeader(table) << "\n";
+    for (const SectionRead& r : reads)
+      if (r.table == table)
+        out << r.key << " = " << r.value << (r.comment.empty() ? "" : "  # " + TomlCommentText(r.comment)) << "\n";
+  }
+  auto recorded = [&](const std::string& path) {
+    return std::any_of(tables.begin(), tables.end(),
+                       [&](const std::string& t) { return t.starts_with(path + "["); });
+  };
+  toml::table rest;
+  for (auto&& [name, node] : deferred) {
+    const std::string top(name.str());
+    if (const toml::array* a = node.as_array(); a && a->is_array_of_tables() && !recorded(top))
+      rest.insert(name, *a);
+    if (const toml::table* t = node.as_table()) {
+      for (auto&& [child, value] : *t) {
+        const std::string path = top + "." + std::string(child.str());
+        if (const toml::array* a = value.as_array(); a && a->is_array_of_tables() && !recorded(path)) {
+          if (!rest.contains(top)) rest.insert(name, toml::table{});
+          rest[name].as_table()->insert(child, *a);
+        }
+      }
+    }
+  }
+  if (!rest.empty()) out << "\n" << toml::toml_formatter(rest) << "\n";
+  return out.str();
+}
+
 }  // namespace
 
-std::string ResolvedStudyToml(const Study& study) {
+std::string ResolvedStudyToml(const Study& study, const std::vector<SectionRead>* reads) {
   std::ostringstream out;
   out << "# Resolved study (from " << TomlCommentText(study.source.string())
       << "): every key with its value, defaults included.\n";
@@ -81,7 +136,8 @@ std::string ResolvedStudyToml(const Study& study) {
     if (const toml::node* node = study.document.get(name))
       node->visit([&](const auto& v) { deferred.insert(name, v); });
   MakeRoadPathsAbsolute(deferred, study.base_dir);
-  if (!deferred.empty()) out << "\n" << toml::toml_formatter(deferred) << "\n";
+  if (reads != nullptr) out << ReadSectionsToml(*reads, deferred);
+  else if (!deferred.empty()) out << "\n" << toml::toml_formatter(deferred) << "\n";
   return out.str();
 }
 

@@ -14,6 +14,35 @@
 
 namespace afcis {
 
+// One key a SectionReader read, for `afcis validate`: the table ("tune",
+// "tune.variables[0]"), the key, its value as TOML (defaults included) and a
+// comment (unit, range, whether it is the default).
+struct SectionRead {
+  std::string table;
+  std::string key;
+  std::string value;
+  std::string comment;
+};
+
+// While one is alive, every SectionReader on this thread records what it reads
+// into it (the first read of a table's key counts). Scoped rather than passed to
+// every reader: the specs of every kind are read by the same checks `afcis run`
+// makes, and validate must print exactly what they read.
+class SectionReadLog {
+ public:
+  SectionReadLog();
+  ~SectionReadLog();
+  SectionReadLog(const SectionReadLog&) = delete;
+  SectionReadLog& operator=(const SectionReadLog&) = delete;
+
+  const std::vector<SectionRead>& reads() const { return reads_; }
+  void Add(SectionRead read);
+
+ private:
+  SectionReadLog* outer_;
+  std::vector<SectionRead> reads_;
+};
+
 class SectionReader {
  public:
   // `path` names the table in messages ("tune", "tune.variables[0]").
@@ -33,6 +62,9 @@ class SectionReader {
   [[noreturn]] void Fail(const toml::node& node, std::string_view key, const std::string& rule) const;
 
  private:
+  void Record(std::string_view key, std::string value, std::string comment) const;
+  std::optional<double> RawNumber(std::string_view key);
+
   const toml::table* table_;
   std::string path_;
   std::string file_;
