@@ -154,7 +154,12 @@ TEST_F(RunFolder, DiffShowsTheKeysAndMetricsThatDiffer) {
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("controller.kp"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("30000"), std::string::npos) << r.output;
-  EXPECT_EQ(r.output.find("controller.kd"), std::string::npos) << r.output;  // the same in both
+  EXPECT_EQ(r.output.find("\n  controller.kd "), std::string::npos) << r.output;  // the same in both
+  // The derived shaper moved with kp, and says so.
+  const std::size_t f = r.output.find("\n  shaper.frequency ");
+  ASSERT_NE(f, std::string::npos) << r.output;
+  const std::string f_line = r.output.substr(f + 1, r.output.find('\n', f + 1) - f - 1);
+  EXPECT_NE(f_line.find("(derived from controller.kp, vehicle.sprung_mass"), std::string::npos) << f_line;
   EXPECT_NE(r.output.find("metrics.rms_body_acc"), std::string::npos) << r.output;
   // A level in dB: its change is B - A dB, no per cent.
   const std::size_t psd = r.output.find("metrics.mode_psd_db");

@@ -44,6 +44,14 @@ void Flatten(const nlohmann::json& j, const std::string& path, Flat& out) {
   }
 }
 
+// How `key` of summary's "derived" was derived, if it was (text), else nullptr.
+const nlohmann::json* DerivedHow(const nlohmann::json& summary, const std::string& key) {
+  const auto derived = summary.find("derived");
+  if (derived == summary.end() || !derived->is_object()) return nullptr;
+  const auto how = derived->find(key);
+  return how != derived->end() && how->is_string() ? &*how : nullptr;
+}
+
 std::string Text(const nlohmann::json& j) {
   if (j.is_number()) return SignificantText(j.get<double>(), 8);
   if (j.is_string()) return j.get<std::string>();
@@ -81,7 +89,11 @@ int RunDiff(const fs::path& a, const fs::path& b) {
     const std::string ty = y == cb.end() ? "(not set)" : Text(y->second);
     if (tx == ty) continue;
     ++differing;
-    std::printf("  %-40s %20s  %20s\n", key.c_str(), tx.c_str(), ty.c_str());
+    // A derived key moved with its source (MODEL "Derived values"): say so, and from what.
+    const nlohmann::json* how = DerivedHow(sa, key);
+    if (how == nullptr) how = DerivedHow(sb, key);
+    std::printf("  %-40s %20s  %20s%s\n", key.c_str(), tx.c_str(), ty.c_str(),
+                how != nullptr ? ("  (" + how->get<std::string>() + ")").c_str() : "");
   }
   if (differing == 0) std::printf("  (none)\n");
 

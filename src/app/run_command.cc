@@ -207,6 +207,7 @@ RunSummary RunStudy(const Study& study, const RunOptions& options,
   result["version"] = VersionJson();
   result["source"] = study.source.string();
   result["configuration"] = ConfigurationJson(study);
+  result["derived"] = study.derived;  // key -> how (afcis diff marks them)
   result["plot_scripts"] = PlotManifest(dir);
   const std::string summary_text = result.dump(2) + "\n";
   WriteFileAtomically(dir / "summary.json", summary_text);

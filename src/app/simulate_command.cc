@@ -62,7 +62,8 @@ SimulateResult RunSimulate(const Study& study, const std::filesystem::path& out_
                          {"trace_noise", {{"fraction", noise.fraction}, {"seed", noise.seed}}},
                          {"controller", ControllerJson(study.config)},
                          {"warnings", WarningsJson(SimulateWarnings(result, study.config))},
-                         {"configuration", ConfigurationJson(study)}};
+                         {"configuration", ConfigurationJson(study)},
+                         {"derived", study.derived}};
   WriteFileAtomically(out_dir / "study.toml", ResolvedStudyToml(study));
   PlotPaperSignals(out_dir, "signals", study.meta.name, {{study.meta.name, "traces.csv"}});
   summary["plot_scripts"] = PlotManifest(out_dir);

@@ -27,6 +27,14 @@ std::string MetricsTable(const Metrics& initial, const Metrics& tuned) {
   return t.Render();
 }
 
+// Within this fraction of the limit a constraint holds "at the limit".
+constexpr double kAtLimit = 1e-6;
+
+std::string ConstraintVerdict(const json& c) {
+  if (!c.value("holds", false)) return "**no**";
+  return c.value("at_limit", false) ? "yes, at the limit (within 1e-6 of max)" : "yes";
+}
+
 // Per constraint: the tuned value in every scenario, the worst and where.
 json ConstraintsJson(const TuneReportInputs& in) {
   json constraints = json::array();
@@ -39,11 +47,15 @@ json ConstraintsJson(const TuneReportInputs& in) {
       if (!worst || s.tuned.*k.metric.member > worst->tuned.*k.metric.member) worst = &s;
     }
     const double value = worst ? worst->tuned.*k.metric.member : in.tuned.*k.metric.member;
+    // One verdict: the search's own g of the best point (g <= 0 holds: the same
+    // numbers as `value`, re-simulated bit for bit), which best.feasible also uses.
+    const double g = in.result.best.value.constraints[c];
     constraints.push_back({{"metric", k.metric.name},
                            {"max", k.max},
                            {"tuned_value", value},
                            {"worst_scenario", worst ? json(worst->name) : json(nullptr)},
-                           {"holds", value <= k.max},
+                           {"holds", g <= 0.0},
+                           {"at_limit", g <= 0.0 && g > -kAtLimit},
                            {"per_scenario", per},
                            {"study_road_value", in.tuned.*k.metric.member},
                            {"g_scaled", in.result.best.value.constraints[c]}});
@@ -100,7 +112,7 @@ std::string ScenarioSections(const json& summary) {
     row.push_back(c["worst_scenario"].is_string()
                       ? Sig(JsonNumber(c, "tuned_value"), 6) + " (" + c.value("worst_scenario", "") + ")"
                       : "-");
-    row.push_back(c.value("holds", false) ? "yes" : "**no**");
+    row.push_back(ConstraintVerdict(c));
     t.Row(row);
   }
   md << "Constraints, tuned value per scenario:\n\n" << t.Render() << "\n";
@@ -247,7 +259,8 @@ std::string TuneReportMarkdown(const json& summary) {
      << "search time of this invocation " << Sig(JsonNumber(summary, "search_time_s"), 3) << " s, ";
   md << (summary.value("native_constraints", false) ? "native constraints" : "constraints as a penalty") << ")"
      << (summary.value("interrupted", false) ? ", **interrupted**: best so far" : "") << ". Best point "
-     << (best.value("feasible", false) ? "feasible" : "**infeasible**") << ", objective "
+     << (best.value("feasible", false) ? "feasible (every constraint holds in every scenario)" : "**infeasible**")
+     << ", objective "
      << Sig(JsonNumber(best, "objective"), 6) << " over " << summary["scenarios"].size() << " scenario(s).\n\n";
   md << WarningsMarkdown(summary["warnings"]);
   MarkdownTable vars({"variable", "initial", "lower", "upper", "tuned"});
