@@ -82,17 +82,30 @@ target_link_libraries(afcis_kernel PUBLIC afcis_base Eigen3::Eigen
   SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
   SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared)
 
+# Analyses of the kernel that are not searches: the linearised loop, frequency and
+# sine responses, the closed-loop shaper design, ISO road RMS; numerics (spline).
+file(GLOB AFCIS_ANALYSIS_SOURCES CONFIGURE_DEPENDS src/analysis/*.cc)
+add_library(afcis_analysis STATIC ${AFCIS_ANALYSIS_SOURCES})
+target_link_libraries(afcis_analysis PUBLIC afcis_kernel)
+
 # Metrics and composite objectives.
 file(GLOB AFCIS_OBJECTIVES_SOURCES CONFIGURE_DEPENDS objectives/*.cc)
 add_library(afcis_objectives STATIC ${AFCIS_OBJECTIVES_SOURCES})
 target_include_directories(afcis_objectives PUBLIC .)
 target_link_libraries(afcis_objectives PUBLIC afcis_kernel)
 
-# Optimisers and analyses: NLopt tuning, Ceres fitting, sweep designs, Pareto fronts.
+# Study files: TOML in, a validated Study out (reader, keys, variants, the design
+# rule). No optimiser: the kinds' own sections are read by the engine.
+file(GLOB AFCIS_STUDY_SOURCES CONFIGURE_DEPENDS src/study/*.cc)
+add_library(afcis_study STATIC ${AFCIS_STUDY_SOURCES})
+target_link_libraries(afcis_study PUBLIC afcis_analysis afcis_objectives tomlplusplus::tomlplusplus
+  nlohmann_json::nlohmann_json)
+
+# Optimisers only: NLopt tuning, pagmo populations, epsilon constraint, sweep designs, the Ceres fit.
 file(GLOB AFCIS_TUNERS_SOURCES CONFIGURE_DEPENDS tuners/*.cc)
 add_library(afcis_tuners STATIC ${AFCIS_TUNERS_SOURCES})
 target_include_directories(afcis_tuners PUBLIC .)
-target_link_libraries(afcis_tuners PUBLIC afcis_objectives NLopt::nlopt Ceres::ceres Boost::headers Pagmo::pagmo)
+target_link_libraries(afcis_tuners PUBLIC afcis_objectives afcis_analysis NLopt::nlopt Ceres::ceres Boost::headers Pagmo::pagmo)
 if(AFCIS_SANITIZE)
   # The Ceres fit instantiates the kernel on Jet by the thousand: instrumented,
   # GCC takes over 15 minutes on it on two cores. It stays uninstrumented (the
@@ -100,16 +113,11 @@ if(AFCIS_SANITIZE)
   set_source_files_properties(tuners/hydraulic_fit.cc PROPERTIES COMPILE_OPTIONS "-fno-sanitize=all;-g0")
 endif()
 
-# Study files: TOML in, a validated Study out; the specs of each study kind.
-file(GLOB AFCIS_STUDY_SOURCES CONFIGURE_DEPENDS src/study/*.cc)
-add_library(afcis_study STATIC ${AFCIS_STUDY_SOURCES})
-target_link_libraries(afcis_study PUBLIC afcis_tuners tomlplusplus::tomlplusplus
-  nlohmann_json::nlohmann_json)
-
 # The engine: a study resolved at a point (docs/model.md "Derived values"), for every kind and front end.
 file(GLOB AFCIS_ENGINE_SOURCES CONFIGURE_DEPENDS src/engine/*.cc)
 add_library(afcis_engine STATIC ${AFCIS_ENGINE_SOURCES})
-target_link_libraries(afcis_engine PUBLIC afcis_study)
+# Reading each kind's own sections (tune, sweep, pareto, fit, compare, frequency) lives here too.
+target_link_libraries(afcis_engine PUBLIC afcis_study afcis_tuners)
 
 # Results: run folders, the SQLite catalogue, CSV/JSON/gnuplot/markdown writers, progress.
 file(GLOB AFCIS_RESULTS_SOURCES CONFIGURE_DEPENDS src/results/*.cc)

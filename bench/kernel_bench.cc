@@ -43,10 +43,10 @@
 #include "objectives/streaming_metrics.h"
 #include "sim/batch_simulator.h"
 #include "sim/simulator.h"
-#include "tuners/frequency_response.h"
-#include "tuners/linearised_loop.h"
+#include "analysis/frequency_response.h"
+#include "analysis/linearised_loop.h"
 #include "tuners/nlopt_search.h"
-#include "tuners/sine_response.h"
+#include "analysis/sine_response.h"
 #include "base/parallel_for.h"
 
 namespace afcis {

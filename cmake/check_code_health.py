@@ -20,9 +20,10 @@ import sys
 LAYERS = [
     ("base", ["src/base"]),
     ("kernel", ["src/model", "src/road", "src/control", "src/signal", "src/sim"]),
+    ("analysis", ["src/analysis"]),
     ("objectives", ["objectives"]),
-    ("tuners", ["tuners"]),
     ("study", ["src/study"]),
+    ("tuners", ["tuners"]),
     ("engine", ["src/engine"]),
     ("results", ["src/results"]),
     ("parallel", ["src/parallel"]),

@@ -6,7 +6,7 @@
 
 # The extension is a shared object: the static layer libraries it links must be
 # position independent (the afcis binary links the same objects).
-set_target_properties(afcis_base afcis_kernel afcis_objectives afcis_tuners afcis_study
+set_target_properties(afcis_base afcis_kernel afcis_analysis afcis_objectives afcis_tuners afcis_study
   afcis_engine afcis_results afcis_parallel afcis_app PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 set(AFCIS_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/afcis)

@@ -1,5 +1,5 @@
-// The linearised sampled-data loop (tuners/linearised_loop.h) and its frequency
-// response (tuners/frequency_response.h) against independently derived values:
+// The linearised sampled-data loop (src/analysis/linearised_loop.h) and its frequency
+// response (src/analysis/frequency_response.h) against independently derived values:
 // the passive car's continuous transfer functions and 2-DOF eigenvalues, the
 // shaper's transfer on the reference, and the properties a wrong loop breaks.
 #include <gtest/gtest.h>
@@ -12,9 +12,9 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "tuners/closed_loop_shaper.h"
-#include "tuners/frequency_response.h"
-#include "tuners/linearised_loop.h"
+#include "analysis/closed_loop_shaper.h"
+#include "analysis/frequency_response.h"
+#include "analysis/linearised_loop.h"
 
 namespace afcis {
 namespace {

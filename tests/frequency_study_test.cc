@@ -17,11 +17,11 @@
 #include "app/simulate_command.h"
 #include "results/report_table.h"
 #include "sim/simulator.h"
-#include "study/reproduction_spec.h"
+#include "engine/reproduction_spec.h"
 #include "study/resolved_study.h"
 #include "study/study_file.h"
-#include "tuners/closed_loop_shaper.h"
-#include "tuners/frequency_response.h"
+#include "analysis/closed_loop_shaper.h"
+#include "analysis/frequency_response.h"
 
 namespace afcis {
 namespace {

@@ -23,7 +23,7 @@
 #include "study/study_file.h"
 #include "sim/simulator.h"
 #include "tuners/actuator_submodel.h"
-#include "tuners/cubic_spline.h"
+#include "analysis/cubic_spline.h"
 
 namespace afcis {
 namespace {

@@ -1,4 +1,4 @@
-// The nonlinear model on sine roads (tuners/sine_response.h) against the
+// The nonlinear model on sine roads (src/analysis/sine_response.h) against the
 // linearised loop: at small amplitude and up to 10 Hz the two agree within 0.5 %
 // for the passive car, PD, AFC and AFCIS-4; the simulated reference
 // is the road times S(omega); a zero reference leaves the shaper without effect.
@@ -9,9 +9,9 @@
 #include <iostream>
 #include <numbers>
 
-#include "tuners/frequency_response.h"
-#include "tuners/linearised_loop.h"
-#include "tuners/sine_response.h"
+#include "analysis/frequency_response.h"
+#include "analysis/linearised_loop.h"
+#include "analysis/sine_response.h"
 
 namespace afcis {
 namespace {

@@ -14,7 +14,7 @@
 #include "study/resolved_study.h"
 #include "study/study_keys.h"
 #include "study/study_variants.h"
-#include "tuners/closed_loop_shaper.h"
+#include "analysis/closed_loop_shaper.h"
 
 namespace afcis {
 namespace {

@@ -9,7 +9,7 @@
 
 #include "cli_support.h"
 #include "study/study_file.h"
-#include "study/tune_spec.h"
+#include "engine/tune_spec.h"
 
 namespace afcis {
 namespace {

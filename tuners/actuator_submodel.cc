@@ -3,7 +3,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "tuners/cubic_spline.h"
+#include "analysis/cubic_spline.h"
 
 namespace afcis {
 

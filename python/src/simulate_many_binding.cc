@@ -26,8 +26,8 @@
 #include "py_study.h"
 #include "study/study_error.h"
 #include "study/study_keys.h"
-#include "study/sweep_spec.h"
-#include "study/tune_spec.h"
+#include "engine/sweep_spec.h"
+#include "engine/tune_spec.h"
 
 namespace afcis::python {
 

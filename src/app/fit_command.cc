@@ -9,7 +9,7 @@
 #include "results/fit_report.h"
 #include "results/gnuplot.h"
 #include "results/report_table.h"
-#include "study/fit_spec.h"
+#include "engine/fit_spec.h"
 #include "study/study_keys.h"
 
 namespace afcis {

@@ -2,7 +2,7 @@
 // (docs/model.md section 1) fitted to measured reference traces with Ceres
 // (tuners/hydraulic_fit.h has the model, the residuals and the statistics).
 //
-// The [fit] keys and the trace format: study/fit_spec.h.
+// The [fit] keys and the trace format: engine/fit_spec.h.
 //
 // Writes into ctx.run_dir: summary.json (kind "fit": fitted values, 1-sigma,
 // correlation, RMS residuals on fit and holdout traces, Ceres summary,

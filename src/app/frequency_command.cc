@@ -9,7 +9,7 @@
 #include "results/bode_plot.h"
 #include "results/frequency_report.h"
 #include "results/progress.h"
-#include "study/frequency_spec.h"
+#include "engine/frequency_spec.h"
 
 namespace afcis {
 namespace {

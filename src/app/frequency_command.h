@@ -1,9 +1,9 @@
 // `kind = "frequency"`: the frequency response of the passive car and the
-// [[variants]] (study/frequency_spec.h): the linearised sampled-data loop's
-// steady-state response and closed-loop modes ("linear", tuners/frequency_response.h),
+// [[variants]] (engine/frequency_spec.h): the linearised sampled-data loop's
+// steady-state response and closed-loop modes ("linear", src/analysis/frequency_response.h),
 // the nonlinear model on sine roads in the batched kernel ("sine",
-// tuners/sine_response.h), or both; and each variant's RMS on an ISO 8608 road
-// predicted from |H|^2 beside the simulated one (tuners/iso_road_rms.h). The ISO
+// src/analysis/sine_response.h), or both; and each variant's RMS on an ISO 8608 road
+// predicted from |H|^2 beside the simulated one (src/analysis/iso_road_rms.h). The ISO
 // road is the study's [road] when it is of type iso8608, else class C at 20 m/s
 // with the default band; it runs simulation.duration seconds after `settle`.
 // Writes RUN_DIR/frequency.csv, modes.csv, bode.png/.gp and report.md

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "objectives/composite_objective.h"
-#include "study/pareto_spec.h"
+#include "engine/pareto_spec.h"
 #include "study/study_file.h"
 #include "tuners/multi_objective.h"
 

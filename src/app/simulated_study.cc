@@ -6,7 +6,7 @@
 #include "study/study_error.h"
 #include "study/study_kind_name.h"
 #include "study/study_variants.h"
-#include "study/tune_spec.h"
+#include "engine/tune_spec.h"
 
 namespace afcis {
 namespace {

@@ -12,7 +12,7 @@
 #include "results/catalog.h"
 #include "app/run_context.h"
 #include "study/study_file.h"
-#include "study/sweep_spec.h"
+#include "engine/sweep_spec.h"
 
 namespace afcis {
 

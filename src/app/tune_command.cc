@@ -19,7 +19,7 @@
 #include "app/simulate_command.h"
 #include "study/study_keys.h"
 #include "results/summary_json.h"
-#include "study/tune_spec.h"
+#include "engine/tune_spec.h"
 #include "results/tune_report.h"
 #include "results/controller_json.h"
 #include "results/run_warnings.h"

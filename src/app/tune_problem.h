@@ -11,7 +11,7 @@
 
 #include "objectives/composite_objective.h"
 #include "study/study_file.h"
-#include "study/tune_spec.h"
+#include "engine/tune_spec.h"
 #include "tuners/nlopt_search.h"
 
 namespace afcis {

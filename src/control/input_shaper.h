@@ -36,7 +36,7 @@ struct ShaperMode {
 
 // Where the primary mode's design frequency and damping come from: "fixed", the
 // values given; "closed_loop", the dominant body mode of the linearised closed
-// loop, set by the study reader (tuners/closed_loop_shaper.h). The kernel reads
+// loop, set by the study reader (src/analysis/closed_loop_shaper.h). The kernel reads
 // only the resulting frequency and damping.
 enum class ShaperDesign { kFixed, kClosedLoop };
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "study/fit_spec.h"
+#include "engine/fit_spec.h"
 #include "tuners/hydraulic_fit.h"
 
 namespace afcis {

@@ -22,10 +22,10 @@
 #include <nlohmann/json.hpp>
 
 #include "road/iso8608_road.h"
-#include "tuners/frequency_response.h"
-#include "tuners/iso_road_rms.h"
-#include "tuners/linearised_loop.h"
-#include "tuners/sine_response.h"
+#include "analysis/frequency_response.h"
+#include "analysis/iso_road_rms.h"
+#include "analysis/linearised_loop.h"
+#include "analysis/sine_response.h"
 
 namespace afcis {
 

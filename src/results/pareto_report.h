@@ -15,7 +15,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "study/pareto_spec.h"
+#include "engine/pareto_spec.h"
 #include "tuners/multi_objective.h"
 
 namespace afcis {

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "results/catalog.h"
-#include "study/sweep_spec.h"
+#include "engine/sweep_spec.h"
 
 namespace afcis {
 

@@ -12,7 +12,7 @@
 #include "objectives/composite_objective.h"
 #include "objectives/metrics.h"
 #include "results/run_warnings.h"
-#include "study/tune_spec.h"
+#include "engine/tune_spec.h"
 #include "tuners/nlopt_search.h"
 
 namespace afcis {

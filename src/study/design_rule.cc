@@ -4,7 +4,7 @@
 #include <numbers>
 
 #include "base/number_text.h"
-#include "tuners/closed_loop_shaper.h"
+#include "analysis/closed_loop_shaper.h"
 
 namespace afcis {
 

@@ -4,7 +4,7 @@
 //   controller.mass_estimate = vehicle.sprung_mass
 //   shaper.frequency = sqrt(kp / ms) / (2 pi),  shaper.damping = kd / (2 sqrt(kp ms))
 //   shaper.design = "closed_loop": frequency and damping of the dominant body mode of
-//   the linearised sampled-data loop (tuners/closed_loop_shaper.h), last, once the
+//   the linearised sampled-data loop (src/analysis/closed_loop_shaper.h), last, once the
 //   mass estimate is set.
 // It is applied once per evaluated point, after every key that defines the point
 // (--set, a variant, a tuning, sweep or Pareto variable, Python overrides): the

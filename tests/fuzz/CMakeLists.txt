@@ -17,24 +17,19 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 set(ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../..)
 set(SANITIZE -fsanitize=address,undefined -fno-sanitize-recover=undefined -g -O1)
 # The study layer and every layer under it (README "Layout"), found by folder so
-# that files moving inside a layer do not break this build. The Ceres fit is left
-# out: nothing a parser reaches calls it, and it is by far the heaviest file.
-find_package(NLopt REQUIRED)
+# that files moving inside a layer do not break this build: no optimiser.
 find_package(SUNDIALS REQUIRED COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense)
 find_package(nlohmann_json 3 REQUIRED)
-find_package(Boost 1.70 REQUIRED)
-find_package(pagmo REQUIRED)
 file(GLOB PARSER_SOURCES
   ${ROOT}/src/base/*.cc ${ROOT}/src/model/*.cc ${ROOT}/src/control/*.cc ${ROOT}/src/road/*.cc
-  ${ROOT}/src/sim/*.cc ${ROOT}/src/signal/*.cc ${ROOT}/objectives/*.cc ${ROOT}/tuners/*.cc
+  ${ROOT}/src/sim/*.cc ${ROOT}/src/signal/*.cc ${ROOT}/src/analysis/*.cc ${ROOT}/objectives/*.cc
   ${ROOT}/src/study/*.cc)
-list(FILTER PARSER_SOURCES EXCLUDE REGEX ".*/tuners/hydraulic_fit\\.cc$")
 add_library(afcis_parsers STATIC ${PARSER_SOURCES})
 target_include_directories(afcis_parsers PUBLIC ${ROOT}/src ${ROOT})
 target_compile_options(afcis_parsers PUBLIC ${SANITIZE} -fsanitize=fuzzer-no-link)
 target_link_options(afcis_parsers PUBLIC -fsanitize=address,undefined)
-target_link_libraries(afcis_parsers PUBLIC tomlplusplus::tomlplusplus Eigen3::Eigen NLopt::nlopt
-  nlohmann_json::nlohmann_json Boost::headers Pagmo::pagmo SUNDIALS::cvode_shared
+target_link_libraries(afcis_parsers PUBLIC tomlplusplus::tomlplusplus Eigen3::Eigen
+  nlohmann_json::nlohmann_json SUNDIALS::cvode_shared
   SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared)
 
 foreach(target study_parser_fuzz csv_reader_fuzz set_override_fuzz)

@@ -1,6 +1,6 @@
 // Paper reproduction, beyond the paper: the variant with the most impulses
 // (AFCIS-4) with its shaper designed at the dominant body mode of the linearised
-// sampled-data closed loop (shaper.design = "closed_loop", tuners/closed_loop_shaper.h)
+// sampled-data closed loop (shaper.design = "closed_loop", src/analysis/closed_loop_shaper.h)
 // instead of at the ideal mode of ms s^2 + kd s + kp, on the same bump.
 #pragma once
 

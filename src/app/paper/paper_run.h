@@ -10,7 +10,7 @@
 
 #include "app/run_context.h"
 #include "objectives/metrics.h"
-#include "study/reproduction_spec.h"
+#include "engine/reproduction_spec.h"
 #include "study/study_file.h"
 #include "study/study_variants.h"
 

@@ -7,7 +7,7 @@
 #include "objectives/composite_objective.h"
 #include "results/report_table.h"
 #include "results/summary_json.h"
-#include "study/tune_spec.h"
+#include "engine/tune_spec.h"
 #include "tuners/nlopt_search.h"
 
 namespace afcis {

@@ -1,4 +1,4 @@
-#include "study/pareto_spec.h"
+#include "engine/pareto_spec.h"
 
 #include <cmath>
 

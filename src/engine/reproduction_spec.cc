@@ -1,4 +1,4 @@
-#include "study/reproduction_spec.h"
+#include "engine/reproduction_spec.h"
 
 #include "base/number_text.h"
 #include "study/section_reader.h"

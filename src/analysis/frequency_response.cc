@@ -1,4 +1,4 @@
-#include "tuners/frequency_response.h"
+#include "analysis/frequency_response.h"
 
 #include <Eigen/LU>
 

@@ -1,4 +1,4 @@
-#include "study/compare_spec.h"
+#include "engine/compare_spec.h"
 
 #include "study/section_reader.h"
 #include "study/study_error.h"

@@ -1,12 +1,12 @@
-#include "study/sweep_spec.h"
+#include "engine/sweep_spec.h"
 
 #include <nlohmann/json.hpp>
 
 #include "study/section_reader.h"
 #include "study/study_error.h"
 #include "study/study_keys.h"
-#include "study/tune_spec.h"
-#include "study/variable_range.h"
+#include "engine/tune_spec.h"
+#include "engine/variable_range.h"
 
 namespace afcis {
 

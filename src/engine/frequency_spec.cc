@@ -1,4 +1,4 @@
-#include "study/frequency_spec.h"
+#include "engine/frequency_spec.h"
 
 #include "base/number_text.h"
 #include "study/section_reader.h"

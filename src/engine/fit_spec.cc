@@ -1,4 +1,4 @@
-#include "study/fit_spec.h"
+#include "engine/fit_spec.h"
 
 #include <algorithm>
 #include <cmath>

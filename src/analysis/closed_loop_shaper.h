@@ -9,7 +9,7 @@
 #include <optional>
 
 #include "sim/simulation_config.h"
-#include "tuners/linearised_loop.h"
+#include "analysis/linearised_loop.h"
 
 namespace afcis {
 

@@ -1,4 +1,4 @@
-#include "tuners/closed_loop_shaper.h"
+#include "analysis/closed_loop_shaper.h"
 
 #include <stdexcept>
 #include <string>

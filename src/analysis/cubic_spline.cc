@@ -1,4 +1,4 @@
-#include "tuners/cubic_spline.h"
+#include "analysis/cubic_spline.h"
 
 #include <algorithm>
 #include <cmath>

@@ -24,7 +24,7 @@
 
 #include "objectives/composite_objective.h"
 #include "study/study_file.h"
-#include "study/tune_spec.h"
+#include "engine/tune_spec.h"
 #include "tuners/pagmo_moo.h"
 
 namespace afcis {

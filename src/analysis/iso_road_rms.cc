@@ -1,11 +1,11 @@
-#include "tuners/iso_road_rms.h"
+#include "analysis/iso_road_rms.h"
 
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <string>
 
-#include "tuners/grouped_simulation.h"
+#include "sim/grouped_simulation.h"
 
 namespace afcis {
 

@@ -1,4 +1,4 @@
-#include "tuners/linearised_loop.h"
+#include "analysis/linearised_loop.h"
 
 #include <ceres/jet.h>
 

@@ -17,7 +17,7 @@
 
 #include "control/controller_params.h"
 #include "control/input_shaper.h"
-#include "tuners/linearised_loop.h"
+#include "analysis/linearised_loop.h"
 
 namespace afcis {
 

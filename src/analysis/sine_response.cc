@@ -1,4 +1,4 @@
-#include "tuners/sine_response.h"
+#include "analysis/sine_response.h"
 
 #include <cmath>
 #include <limits>
@@ -8,7 +8,7 @@
 
 #include "base/number_text.h"
 #include "base/parallel_for.h"
-#include "tuners/grouped_simulation.h"
+#include "sim/grouped_simulation.h"
 
 namespace afcis {
 namespace {

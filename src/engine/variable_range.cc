@@ -1,4 +1,4 @@
-#include "study/variable_range.h"
+#include "engine/variable_range.h"
 
 #include <algorithm>
 

@@ -1,9 +1,9 @@
-#include "study/tune_spec.h"
+#include "engine/tune_spec.h"
 
 #include "study/section_reader.h"
 #include "study/study_error.h"
 #include "study/study_keys.h"
-#include "study/variable_range.h"
+#include "engine/variable_range.h"
 
 namespace afcis {
 namespace {

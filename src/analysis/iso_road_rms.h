@@ -17,7 +17,7 @@
 #include "road/iso8608_road.h"
 #include "sim/sampled_loop.h"
 #include "sim/simulation_config.h"
-#include "tuners/frequency_response.h"
+#include "analysis/frequency_response.h"
 
 namespace afcis {
 

@@ -17,7 +17,7 @@
 
 #include "sim/sampled_loop.h"
 #include "sim/simulation_config.h"
-#include "tuners/frequency_response.h"
+#include "analysis/frequency_response.h"
 
 namespace afcis {
 
