@@ -15,7 +15,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/pareto_problem.h"
+#include "engine/pareto_problem.h"
 #include "cli_support.h"
 #include "results/catalog.h"
 #include "tuners/pareto_front.h"

@@ -1,5 +1,5 @@
 // afcis.Objective: the composite objective of a tune study over its
-// [[tune.variables]], as `afcis run` gives it to NLopt (app/tune_problem.h):
+// [[tune.variables]], as `afcis run` gives it to NLopt (engine/tune_problem.h):
 //   f(x) = J (objective.*),  g(x) = constraint values (<= 0 feasible),
 //   merit(x) = J + penalty_weight * sum_c max(0, g_c)   (algorithms without
 //   native constraints). A diverged run scores divergence_penalty and g = +1.
@@ -18,7 +18,7 @@
 #include <mutex>
 #include <optional>
 
-#include "app/tune_problem.h"
+#include "engine/tune_problem.h"
 #include "bindings.h"
 #include "py_study.h"
 #include "study/study_error.h"

@@ -13,7 +13,7 @@
 #include <cstdint>
 #include <memory>
 
-#include "app/simulate_command.h"
+#include "engine/simulate.h"
 #include "bindings.h"
 #include "objectives/metrics.h"
 #include "py_study.h"
@@ -67,10 +67,10 @@ std::unique_ptr<PyResult> SimulateStudy(const PyStudy& s, double noise, std::uin
   r->study = study->meta.name;
   {
     py::gil_scoped_release release;
-    const auto start = std::chrono::steady_clock::now();
-    r->run = SimulateTrace(study->config);
-    r->metrics = TraceMetricsOf(*study, r->run.trace);
-    r->wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    SimulationRun one = SimulateStudy(*study);
+    r->run = std::move(one.run);
+    r->metrics = one.metrics;
+    r->wall_time_s = one.wall_time_s;
     if (noise > 0) AddMeasurementNoise(r->run.trace, noise, noise_seed);
   }
   return r;

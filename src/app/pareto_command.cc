@@ -6,7 +6,7 @@
 #include <mutex>
 #include <stdexcept>
 
-#include "app/pareto_problem.h"
+#include "engine/pareto_problem.h"
 #include "base/parallel_for.h"
 #include "parallel/mpi_farm.h"
 #include "parallel/pareto_wire.h"

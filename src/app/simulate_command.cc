@@ -16,13 +16,6 @@
 
 namespace afcis {
 
-Metrics TraceMetricsOf(const Study& study, const Trace<double>& trace) {
-  // r_end is the reference at the last planned sample, also for a run that stopped early.
-  const Road road = MakeSimulationRoad(study.config);
-  const double r_end = FinalReference(study.config, road, DesignShaper(study.config.shaper));
-  return ComputeMetrics(trace, MakeMetricContext(study.config, study.psd, r_end));
-}
-
 namespace {
 
 std::vector<RunWarning> SimulateWarnings(const SimulateResult& r, const SimulationConfig& config) {
@@ -37,13 +30,12 @@ std::vector<RunWarning> SimulateWarnings(const SimulateResult& r, const Simulati
 SimulateResult RunSimulate(const Study& study, const std::filesystem::path& out_dir,
                            const TraceNoise& noise) {
   PrepareOutputDirectory(out_dir);
-  const auto start = std::chrono::steady_clock::now();
-  TraceResult run = SimulateTrace(study.config);
+  SimulationRun one = SimulateStudy(study);
+  TraceResult& run = one.run;
   SimulateResult result;
   result.outcome = run.outcome;
-  result.metrics = TraceMetricsOf(study, run.trace);
-  result.wall_time_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.metrics = one.metrics;
+  result.wall_time_s = one.wall_time_s;
 
   AddMeasurementNoise(run.trace, noise.fraction, noise.seed);
   std::ostringstream csv;

@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "engine/simulate.h"
 #include "study/study_file.h"
 #include "objectives/metrics.h"
 #include "sim/simulator.h"
@@ -31,8 +32,5 @@ struct TraceNoise {
 // Throws std::runtime_error on I/O failure; a diverged run is a result, not an error.
 SimulateResult RunSimulate(const Study& study, const std::filesystem::path& out_dir,
                            const TraceNoise& noise = {});
-
-// Metrics of a stored trace of this study (the trace form of docs/model.md section 7).
-Metrics TraceMetricsOf(const Study& study, const Trace<double>& trace);
 
 }  // namespace afcis

@@ -1,6 +1,6 @@
 #include "app/tune_command.h"
 
-#include "app/tune_problem.h"
+#include "engine/tune_problem.h"
 #include "app/tune_resume.h"
 
 #include <cmath>

@@ -141,17 +141,6 @@ json TuneParametersJson(const TuneSpec& spec, const std::vector<double>& x) {
   return j;
 }
 
-std::vector<MetricInfo> ScenarioHistoryMetrics(const ObjectiveSpec& objective) {
-  std::vector<MetricInfo> out;
-  auto add = [&](const MetricInfo& m) {
-    if (std::none_of(out.begin(), out.end(), [&](const MetricInfo& o) { return o.name == m.name; }))
-      out.push_back(m);
-  };
-  for (const WeightedMetric& w : objective.terms) add(w.metric);
-  for (const MetricConstraint& c : objective.constraints) add(c.metric);
-  return out;
-}
-
 std::string ScenarioDir(const std::string& name) {
   std::string slug;
   for (char c : name) slug += std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' ? c : '_';

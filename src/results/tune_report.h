@@ -4,6 +4,8 @@
 // labelled as such; the warnings; the controller to take to a car).
 #pragma once
 
+#include "engine/tune_problem.h"
+
 #include <nlohmann/json.hpp>
 
 #include <string>
@@ -48,9 +50,6 @@ struct TuneReportInputs {
 // {path: value} of the tuning variables at x.
 nlohmann::json TuneParametersJson(const TuneSpec& spec, const std::vector<double>& x);
 
-// The metrics history.csv records per scenario: the objective's terms, then the
-// constraints' metrics, each once.
-std::vector<MetricInfo> ScenarioHistoryMetrics(const ObjectiveSpec& objective);
 
 // evaluation, start, index, the variables, objective, merit, feasible, diverged,
 // g_<constraint>..., mean.<metric> for every metric, <scenario>.<metric> for

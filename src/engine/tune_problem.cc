@@ -1,10 +1,10 @@
-#include "app/tune_problem.h"
+#include "engine/tune_problem.h"
 
 #include <cmath>
 
 #include "base/number_text.h"
 #include "engine/study_point.h"
-#include "results/tune_report.h"
+#include <algorithm>
 
 namespace afcis {
 namespace {
@@ -40,6 +40,17 @@ std::vector<Scenario> ScenariosOf(const TuneSpec& spec) {
 }
 
 }  // namespace
+
+std::vector<MetricInfo> ScenarioHistoryMetrics(const ObjectiveSpec& objective) {
+  std::vector<MetricInfo> out;
+  auto add = [&](const MetricInfo& m) {
+    if (std::none_of(out.begin(), out.end(), [&](const MetricInfo& o) { return o.name == m.name; }))
+      out.push_back(m);
+  };
+  for (const WeightedMetric& w : objective.terms) add(w.metric);
+  for (const MetricConstraint& c : objective.constraints) add(c.metric);
+  return out;
+}
 
 TuneProblem::TuneProblem(const Study& base, std::optional<std::uint64_t> seed, int jobs)
     : study(base), spec(SpecWith(study, seed, jobs)), objective(spec.objective, ScenariosOf(spec), study.psd) {

@@ -1,10 +1,10 @@
-#include "app/pareto_problem.h"
+#include "engine/pareto_problem.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "app/tune_problem.h"
+#include "engine/tune_problem.h"
 #include "base/parallel_for.h"
 #include "engine/study_point.h"
 #include "objectives/simulate_metrics.h"

@@ -16,6 +16,10 @@
 
 namespace afcis {
 
+// The metrics history.csv records per scenario: the objective's terms, then the
+// constraints' metrics, each once.
+std::vector<MetricInfo> ScenarioHistoryMetrics(const ObjectiveSpec& objective);
+
 class TuneProblem {
  public:
   // `seed` replaces tune.seed; `jobs` threads run the starts.
