@@ -11,6 +11,7 @@
 #include <numbers>
 #include <string>
 
+#include "engine/simulated_study.h"
 #include "study/resolved_study.h"
 #include "study/study_keys.h"
 #include "study/study_variants.h"
@@ -145,6 +146,16 @@ TEST(StudyPoint, AWrittenScenarioStudyReadsBackToTheSameConfiguration) {
     EXPECT_EQ(edited.config.controller.mass_estimate, 250) << s.name;
     EXPECT_NE(text.find("derived from vehicle.sprung_mass = 250 kg at this point"), std::string::npos) << text;
   }
+}
+
+TEST(StudyPoint, AfcisSimulateOfAScenarioRunsTheBaseDesign) {
+  const Study tune = City("[tune]\n");  // kind is given below: the scenarios are what matter
+  const Study base = WithOverrides(tune, {"study.kind=\"tune\""});
+  const Study payload = SimulatedStudy(base, "", "payload");
+  EXPECT_EQ(payload.meta.kind, StudyKind::kSimulate);
+  EXPECT_DOUBLE_EQ(payload.config.vehicle.sprung_mass, 330);
+  EXPECT_DOUBLE_EQ(payload.config.controller.mass_estimate, 250);
+  EXPECT_DOUBLE_EQ(payload.config.shaper.primary.frequency, Frequency(30000, 250));
 }
 
 }  // namespace

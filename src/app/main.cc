@@ -22,7 +22,7 @@
 #include "base/interrupted.h"
 #include "app/run_command.h"
 #include "app/simulate_command.h"
-#include "app/simulated_study.h"
+#include "engine/simulated_study.h"
 #include "app/study_checks.h"
 #include "app/sweep_command.h"
 #include "app/tune_command.h"

@@ -1,8 +1,9 @@
-#include "app/simulated_study.h"
+#include "engine/simulated_study.h"
 
 #include <vector>
 
 #include "base/join.h"
+#include "engine/study_point.h"
 #include "study/study_error.h"
 #include "study/study_kind_name.h"
 #include "study/study_variants.h"
@@ -11,11 +12,14 @@
 namespace afcis {
 namespace {
 
+// A variant is a study of its own; a scenario runs the base study's design on its
+// plant and road (StudyAtPoint: docs/model.md "Derived values at every point").
 Study Pick(const Study& study, std::vector<NamedStudy> named, const std::string& name,
-           const char* option) {
+           const char* option, bool scenario) {
   std::vector<std::string> names;
   for (NamedStudy& n : named) {
-    if (n.name == name) return WithOverrides(n.study, {"study.kind=\"simulate\""});
+    if (n.name == name)
+      return scenario ? StudyAtPoint(study, {}, &n.study) : WithOverrides(n.study, {"study.kind=\"simulate\""});
     names.push_back("\"" + n.name + "\"");
   }
   throw StudyError(std::string(option) + " " + name + ": " + study.source.string() + " has no such name; " +
@@ -38,9 +42,9 @@ Study SimulatedStudy(const Study& study, const std::string& variant, const std::
     // A variant of the user's named "passive" comes first and so replaces the automatic one.
     std::vector<NamedStudy> named = ReadNamedStudies(study, "variants");
     named.push_back({"passive", {}, WithOverrides(study, {"controller.type=\"passive\""})});
-    return Pick(study, std::move(named), variant, "--variant");
+    return Pick(study, std::move(named), variant, "--variant", false);
   }
-  if (scenarios && !scenario.empty()) return Pick(study, ReadScenarios(study), scenario, "--scenario");
+  if (scenarios && !scenario.empty()) return Pick(study, ReadScenarios(study), scenario, "--scenario", true);
   throw StudyError(prefix + "use afcis run" +
                    (variants ? " (or afcis simulate --variant NAME for one variant)"
                     : scenarios ? " (or afcis simulate --scenario NAME for one scenario)"
