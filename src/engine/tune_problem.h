@@ -11,10 +11,14 @@
 
 #include "objectives/composite_objective.h"
 #include "study/study_file.h"
-#include "study/tune_spec.h"
+#include "engine/tune_spec.h"
 #include "tuners/nlopt_search.h"
 
 namespace afcis {
+
+// The metrics history.csv records per scenario: the objective's terms, then the
+// constraints' metrics, each once.
+std::vector<MetricInfo> ScenarioHistoryMetrics(const ObjectiveSpec& objective);
 
 class TuneProblem {
  public:
