@@ -72,10 +72,10 @@ class CompositeObjective {
   const std::vector<ScenarioOutcome>& passive() const { return passive_; }
   // Terms whose passive value is 0 in some scenario, taken raw there.
   const std::vector<std::string>& warnings() const { return warnings_; }
-
- private:
+  // J_s: scenario s's term of the objective for metrics m (a run that did not diverge).
   double ScenarioObjective(std::size_t s, const Metrics& m) const;
 
+ private:
   ObjectiveSpec spec_;
   std::vector<Scenario> scenarios_;
   PsdOptions psd_;

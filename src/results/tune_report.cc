@@ -65,15 +65,48 @@ json ConstraintsJson(const TuneReportInputs& in) {
 
 json ScenariosJson(const TuneReportInputs& in) {
   json list = json::array();
-  for (const ScenarioResult& s : in.scenarios)
+  for (std::size_t i = 0; i < in.scenarios.size(); ++i) {
+    const ScenarioResult& s = in.scenarios[i];
     list.push_back({{"name", s.name},
                     {"overrides", s.overrides},
                     {"road", s.road},
+                    {"passive", MetricsJson(in.objective.passive()[i].metrics)},
                     {"initial", MetricsJson(s.initial)},
                     {"tuned", MetricsJson(s.tuned)},
+                    {"objective_initial", in.objective.ScenarioObjective(i, s.initial)},
+                    {"objective", in.objective.ScenarioObjective(i, s.tuned)},
                     {"initial_study", s.dir + "/initial.toml"},
                     {"tuned_study", s.dir + "/tuned.toml"}});
+  }
   return list;
+}
+
+// The scenario whose tuned term is largest: with aggregate "max" the one that sets J.
+json BindingScenario(const json& scenarios) {
+  const json* binding = nullptr;
+  for (const json& s : scenarios)
+    if (binding == nullptr || JsonNumber(s, "objective") > JsonNumber(*binding, "objective")) binding = &s;
+  return binding != nullptr ? json((*binding)["name"]) : json(nullptr);
+}
+
+// Per start: its evaluations, its best objective (feasible first, as the search ranks) and why it stopped.
+json StartsJson(const TuneReportInputs& in) {
+  json starts = json::array();
+  for (const StartOutcome& s : in.result.starts) {
+    const EvaluationRecord* best = nullptr;
+    for (const EvaluationRecord& e : in.result.history)
+      if (e.start == s.start && (best == nullptr || (e.feasible && !best->feasible) ||
+                                 (e.feasible == best->feasible && e.merit < best->merit)))
+        best = &e;
+    starts.push_back({{"start", s.start},
+                      {"x0", TuneParametersJson(in.spec, s.x0)},
+                      {"nlopt_code", s.nlopt_code},
+                      {"message", s.message},
+                      {"evaluations", s.evaluations},
+                      {"best_objective", best ? json(best->value.objective) : json(nullptr)},
+                      {"best_feasible", best != nullptr && best->feasible}});
+  }
+  return starts;
 }
 
 std::string OverridesText(const json& overrides) {
@@ -117,6 +150,46 @@ std::string ScenarioSections(const json& summary) {
   }
   md << "Constraints, tuned value per scenario:\n\n" << t.Render() << "\n";
   return md.str();
+}
+
+// Each scenario's term J_s of the objective, its passive baseline, and which scenario binds.
+std::string ScenarioObjectiveTable(const json& summary) {
+  const json& scenarios = summary["scenarios"];
+  if (scenarios.empty() || !scenarios[0].contains("passive")) return "";  // a summary of an older run
+  std::ostringstream md;
+  std::vector<std::string> header{"scenario", "J_s initial", "J_s tuned"};
+  std::vector<std::string> metrics;
+  for (const auto& [name, unused] : summary["scenarios"].at(0)["passive"].items())
+    if (name == "rms_body_acc" || name == "max_susp_defl") metrics.push_back(name);
+  for (const std::string& m : metrics) {
+    const std::string unit = " (" + std::string(FindMetric(m)->unit) + ")";
+    header.insert(header.end(), {m + " passive" + unit, m + " tuned" + unit});
+  }
+  MarkdownTable t(header);
+  for (const json& s : summary["scenarios"]) {
+    std::vector<std::string> row{"`" + s.value("name", "") + "`", Sig(JsonNumber(s, "objective_initial"), 6),
+                                 Sig(JsonNumber(s, "objective"), 6)};
+    for (const std::string& m : metrics)
+      row.insert(row.end(), {Sig(JsonNumber(s["passive"], m.c_str()), 6), Sig(JsonNumber(s["tuned"], m.c_str()), 6)});
+    t.Row(row);
+  }
+  const bool max = summary.value("aggregate", "mean") == "max";
+  md << "Each scenario's term of the objective (J_s: the weighted metrics over the passive car's on that "
+        "scenario's road; 1 = passive) and its passive baseline. Scenario `"
+     << summary.value("binding_scenario", "") << "` "
+     << (max ? "sets the objective (aggregate max)" : "has the largest term (aggregate mean)") << ".\n\n"
+     << t.Render() << "\n";
+  return md.str();
+}
+
+// One row per start: where it began, what it cost, what it reached, why it stopped.
+std::string StartsTable(const json& summary) {
+  MarkdownTable t({"start", "evaluations", "best J", "feasible", "stop reason"});
+  for (const json& s : summary["starts"])
+    t.Row({std::to_string(s.value("start", 0)), std::to_string(s.value("evaluations", 0L)),
+           s["best_objective"].is_number() ? Sig(JsonNumber(s, "best_objective"), 6) : "-",
+           s.value("best_feasible", false) ? "yes" : "no", s.value("message", "")});
+  return "Per start:\n\n" + t.Render() + "\n";
 }
 
 json VariablesJson(const TuneReportInputs& in) {
@@ -186,13 +259,7 @@ json TuneHistoryColumnsJson(const TuneSpec& spec) {
 }
 
 json TuneSummaryJson(const TuneReportInputs& in) {
-  json starts = json::array();
-  for (const StartOutcome& s : in.result.starts)
-    starts.push_back({{"start", s.start},
-                      {"x0", TuneParametersJson(in.spec, s.x0)},
-                      {"nlopt_code", s.nlopt_code},
-                      {"message", s.message},
-                      {"evaluations", s.evaluations}});
+  const json scenarios = ScenariosJson(in);
   json passive = json::object();
   for (std::size_t s = 0; s < in.objective.passive().size(); ++s)
     passive[in.objective.scenarios()[s].name] = MetricsJson(in.objective.passive()[s].metrics);
@@ -218,7 +285,8 @@ json TuneSummaryJson(const TuneReportInputs& in) {
         {"start", in.result.best.start},
         {"index", in.result.best.index}}},
       {"constraints", ConstraintsJson(in)},
-      {"scenarios", ScenariosJson(in)},
+      {"scenarios", scenarios},
+      {"binding_scenario", BindingScenario(scenarios)},
       {"study_road", in.study_road},
       {"tuned_metrics", MetricsJson(in.tuned)},
       {"initial_metrics", MetricsJson(in.initial)},
@@ -226,7 +294,7 @@ json TuneSummaryJson(const TuneReportInputs& in) {
                        "rms_body_acc_change; per scenario: scenarios"},
       {"rms_body_acc_change", rms_change},
       {"passive_metrics", passive},
-      {"starts", starts},
+      {"starts", StartsJson(in)},
       {"warnings", WarningsJson(in.warnings)},
       {"history_columns", TuneHistoryColumnsJson(in.spec)},
       {"controller", {{"initial", in.controller_initial}, {"tuned", in.controller_tuned}}},
@@ -256,10 +324,10 @@ std::string TuneReportMarkdown(const json& summary) {
   for (const json& v : summary["variables"])
     vars.Row({"`" + v.value("path", "") + "`", Sig(JsonNumber(v, "initial"), 6), Sig(JsonNumber(v, "lower")),
               Sig(JsonNumber(v, "upper")), Sig(JsonNumber(v, "tuned"), 6)});
-  md << vars.Render() << "\n";
+  md << vars.Render() << "\n" << StartsTable(summary);
   const std::string road = summary.value("study_road", "");
   if (summary.value("scenarios_given", false)) {
-    md << ScenarioSections(summary);
+    md << ScenarioObjectiveTable(summary) << ScenarioSections(summary);
     md << "## On the study's own road\n\nRoad " << road
        << " as the study file gives it, without any scenario's overrides (`tuned.toml`, `initial/`, `tuned/`):\n\n"
        << MetricsTable(summary["initial_metrics"], summary["tuned_metrics"]) << "\n";

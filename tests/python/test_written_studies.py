@@ -122,6 +122,16 @@ seed = {seed}
     assert payload_study.resolved()["controller"]["mass_estimate"] == car["sprung_mass"]
     assert payload_study.resolved()["vehicle"]["sprung_mass"] == payload
 
+    # Each scenario's term, recomputed from its metrics and its passive baseline
+    # (weights 1 and 0.5 above); their mean is the best J; the largest binds.
+    terms = {}
+    for s in summary["scenarios"]:
+        t, p = s["tuned"], s["passive"]
+        terms[s["name"]] = t["rms_body_acc"] / p["rms_body_acc"] + 0.5 * t["max_susp_defl"] / p["max_susp_defl"]
+        assert math.isclose(s["objective"], terms[s["name"]], rel_tol=1e-12)
+    assert math.isclose(sum(terms.values()) / len(terms), summary["best"]["objective"], rel_tol=1e-12)
+    assert summary["binding_scenario"] == max(terms, key=terms.get)
+
     # The best history row is the reported tuned result.
     header, rows = read_csv(run / "history.csv")
     best = summary["best"]
