@@ -1,8 +1,8 @@
 // `afcis report RUN_DIR` rebuilds report.md from the run's summary.json, byte
 // for byte what the run wrote, for every kind, reading nothing outside RUN_DIR;
-// it runs only the plot scripts the run itself wrote, and only unchanged; it
-// refuses a folder that is not a run folder (exit 2) and never runs a script
-// planted beside the run's own.
+// it builds each plot script again from the plot the summary records and runs
+// no file of the folder (a planted or edited script); it refuses a folder that
+// is not a run folder (exit 2).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -10,6 +10,9 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
+#include "base/fnv_hash.h"
 #include "cli_support.h"
 
 namespace afcis {
@@ -19,26 +22,47 @@ namespace fs = std::filesystem;
 using cli_test::Afcis;
 using cli_test::FreshDir;
 
-TEST(ReportCommand, RedrawsOnlyTheRunsOwnUnchangedScripts) {
+// What an attacker who can edit a run folder does to a script: appends a
+// command, and rewrites whatever the folder records about it to match (an FNV-1a
+// hash, as an earlier afcis recorded).
+void PlantCommand(const fs::path& run, const std::string& script, const std::string& command) {
+  std::ofstream(run / script, std::ios::app) << command << "\n";
+  nlohmann::json summary = nlohmann::json::parse(cli_test::Slurp(run / "summary.json"));
+  if (summary.contains("plot_scripts"))
+    for (nlohmann::json& entry : summary["plot_scripts"])
+      entry["fnv1a64"] = Fnv1a64Hex(cli_test::Slurp(run / entry["path"].get<std::string>()));
+  std::ofstream(run / "summary.json") << summary.dump(2);
+}
+
+TEST(ReportCommand, RedrawsFromTheSummaryAndRunsNothingFromTheFolder) {
   const fs::path dir = FreshDir("report");
   std::ofstream(dir / "s.toml") << "[study]\nname = \"report_test\"\n[simulation]\nduration = 1.0\n";
   const fs::path run = dir / "run";
   ASSERT_EQ(Afcis("run " + (dir / "s.toml").string() + " --quiet --out " + run.string() +
                   " --results " + (dir / "r").string()).status, 0);
   ASSERT_TRUE(fs::exists(run / "signals.gp"));
+  const std::string script = cli_test::Slurp(run / "signals.gp");
   fs::remove(run / "signals.png");
   cli_test::CliRun r = Afcis("report " + run.string());
   EXPECT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("1 plot(s) redrawn"), std::string::npos) << r.output;
   EXPECT_TRUE(fs::exists(run / "signals.png"));
 
-  // A planted script is not the run's: never run. A changed script is refused.
-  std::ofstream(run / "evil.gp") << "system('touch " + (dir / "PWNED").string() + "')\n";
-  std::ofstream(run / "signals.gp", std::ios::app) << "system('touch " + (dir / "PWNED").string() + "')\n";
+  // A planted script and a changed one run nothing: the script is built again
+  // from the summary. A PNG that is a link is replaced, not written through.
+  const std::string pwned = "system('touch " + (dir / "PWNED").string() + "')";
+  std::ofstream(run / "evil.gp") << pwned << "\n";
+  PlantCommand(run, "signals.gp", pwned);
+  std::ofstream(dir / "victim") << "precious";
+  fs::remove(run / "signals.png");
+  fs::create_symlink(dir / "victim", run / "signals.png");
   r = Afcis("report " + run.string());
-  EXPECT_EQ(r.status, 1) << r.output;
-  EXPECT_NE(r.output.find("changed since the run wrote it"), std::string::npos) << r.output;
+  EXPECT_EQ(r.status, 0) << r.output;
   EXPECT_FALSE(fs::exists(dir / "PWNED"));
+  EXPECT_EQ(cli_test::Slurp(dir / "victim"), "precious");
+  EXPECT_FALSE(fs::is_symlink(run / "signals.png"));
+  EXPECT_TRUE(fs::is_regular_file(run / "signals.png"));
+  EXPECT_EQ(cli_test::Slurp(run / "signals.gp"), script);
   fs::remove_all(dir);
 }
 

@@ -29,6 +29,9 @@ TEST(ReportText, GnuplotQuoting) {
   EXPECT_EQ(GnuplotQuote("a'b"), "'a''b'");
   EXPECT_EQ(GnuplotQuote("x\nsystem('id')"), "'x?system(''id'')'");
   EXPECT_EQ(GnuplotQuote(std::string("t\tab\x7f")), "'t?ab?'");
+  // A quote gnuplot cannot read back: first, or right after another.
+  EXPECT_EQ(GnuplotQuote("'x"), "'?x'");
+  EXPECT_EQ(GnuplotQuote("a''b"), "'a''?b'");
 }
 
 TEST(ReportText, MarkdownTextPlantsNoHeadingHtmlImageOrCell) {

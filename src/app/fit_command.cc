@@ -7,7 +7,7 @@
 #include "base/number_text.h"
 #include "results/atomic_file.h"
 #include "results/fit_report.h"
-#include "results/gnuplot.h"
+#include "results/plot_spec.h"
 #include "results/report_table.h"
 #include "study/fit_spec.h"
 #include "study/study_keys.h"
@@ -34,11 +34,8 @@ bool WritePlot(const Study& study, const FitSpec& spec, const HydraulicFitProble
   };
   plot_data("fit", problem.traces, result.fit_traces);
   plot_data("holdout", problem.holdout, result.holdout_traces);
-  WriteFileAtomically(
-      run_dir / "fit.gp",
-      FitPlotScript(study.meta.name + ": measured vs fitted (" + FitModeName(spec.mode) + " mode)",
-                 panels));
-  return RunGnuplot(run_dir, "fit.gp");
+  return DrawPlot(run_dir,
+                  FitPlot(study.meta.name + ": measured vs fitted (" + FitModeName(spec.mode) + " mode)", panels));
 }
 
 void LogResult(const HydraulicFitResult& result, const std::vector<std::string>& warnings) {

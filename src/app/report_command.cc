@@ -1,14 +1,14 @@
 #include "app/report_command.h"
 
 #include <cstdio>
-#include <fstream>
 
 #include <nlohmann/json.hpp>
 
 #include "app/report_markdown.h"
+#include "base/bounded_input.h"
 #include "results/atomic_file.h"
-#include "results/gnuplot.h"
 #include "results/plot_manifest.h"
+#include "results/plot_spec.h"
 #include "study/study_error.h"
 
 namespace afcis {
@@ -30,10 +30,14 @@ int RunReport(const fs::path& run_dir, bool quiet) {
   const fs::path summary_file = run_dir / "summary.json";
   nlohmann::json summary;
   if (OwnFile(run_dir, "summary.json")) {
-    std::ifstream in(summary_file);
-    summary = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+    try {
+      summary = ParseBoundedJson(ReadRegularFile(summary_file, kMaxSummaryBytes));
+    } catch (const std::runtime_error& e) {
+      throw StudyError(std::string(e.what()) + ": not rebuilt");
+    }
   }
-  if (!summary.is_object() || !summary.contains("kind") || !summary.contains("plot_scripts") ||
+  if (!summary.is_object() || !summary.contains("kind") ||
+      !(summary.contains("plots") || summary.contains("plot_scripts")) ||
       !summary.contains("configuration") || !OwnFile(run_dir, "study.toml"))
     throw StudyError(run_dir.string() +
                      ": not a run folder (a run folder holds the summary.json and study.toml "
@@ -47,14 +51,24 @@ int RunReport(const fs::path& run_dir, bool quiet) {
   }
   if (md) WriteFileAtomically(run_dir / "report.md", *md);
   int drawn = 0, failed = 0;
-  for (const ManifestScript& s : CheckPlotManifest(summary.value("plot_scripts", nlohmann::json()),
-                                                   run_dir)) {
-    if (!s.problem.empty()) {
-      std::fprintf(stderr, "afcis: warning: %s: %s: not drawn\n", s.file.c_str(), s.problem.c_str());
-      ++failed;
-      continue;
+  // An earlier afcis recorded its plots as scripts to run: none is run now.
+  if (!summary.contains("plots")) {
+    std::fprintf(stderr, "afcis: warning: %s records its plots as scripts (an earlier afcis): not drawn, "
+                 "`afcis run` the study again to draw them\n", summary_file.c_str());
+    ++failed;
+  }
+  for (const ManifestPlot& p : CheckPlotManifest(summary.value("plots", nlohmann::json()), run_dir)) {
+    std::string problem = p.problem;
+    if (problem.empty()) {
+      try {
+        (DrawPlot(p.script.parent_path(), p.plot, run_dir) ? drawn : failed)++;
+        continue;
+      } catch (const std::exception& e) {
+        problem = std::string("not a plot afcis draws (") + e.what() + ")";
+      }
     }
-    (RunGnuplot(s.file.parent_path(), s.file.filename().string()) ? drawn : failed)++;
+    std::fprintf(stderr, "afcis: warning: %s: %s: not drawn\n", p.script.c_str(), problem.c_str());
+    ++failed;
   }
   if (!quiet)
     std::printf("%s: report.md %s, %d plot(s) redrawn%s; read %s\n", run_dir.c_str(),

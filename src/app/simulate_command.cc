@@ -65,7 +65,7 @@ SimulateResult RunSimulate(const Study& study, const std::filesystem::path& out_
                          {"configuration", ConfigurationJson(study)}};
   WriteFileAtomically(out_dir / "study.toml", ResolvedStudyToml(study));
   PlotPaperSignals(out_dir, "signals", study.meta.name, {{study.meta.name, "traces.csv"}});
-  summary["plot_scripts"] = PlotManifest(out_dir);
+  summary["plots"] = PlotManifest(out_dir);
   WriteFileAtomically(out_dir / "summary.json", summary.dump(2) + "\n");
   result.summary = std::move(summary);
   return result;

@@ -5,7 +5,9 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
+#include <random>
 #include <cstring>
 #include <stdexcept>
 #include <string>
@@ -21,9 +23,18 @@ namespace {
 }  // namespace
 
 void WriteFileAtomically(const std::filesystem::path& path, std::string_view content) {
-  const std::filesystem::path tmp =
-      path.string() + ".tmp." + std::to_string(static_cast<long>(::getpid()));
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  // A new file (O_EXCL: a link planted at the temporary name is never written
+  // through), named after the process and a counter and a random number.
+  static std::atomic<unsigned long> counter{0};
+  static const unsigned long salt = std::random_device{}();
+  std::filesystem::path tmp;
+  int fd = -1;
+  for (int attempt = 0; fd < 0 && attempt < 100; ++attempt) {
+    tmp = path.string() + ".tmp." + std::to_string(static_cast<long>(::getpid())) + "." +
+          std::to_string(salt ^ counter++);
+    fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
+    if (fd < 0 && errno != EEXIST) break;
+  }
   if (fd < 0) Fail(tmp, "create", errno);
   const char* data = content.data();
   std::size_t left = content.size();

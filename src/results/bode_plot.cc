@@ -6,8 +6,8 @@
 #include <sstream>
 #include <tuple>
 
-#include "results/atomic_file.h"
 #include "results/gnuplot.h"
+#include "results/plot_spec.h"
 
 namespace afcis {
 namespace {
@@ -23,7 +23,22 @@ int PhaseTic(double span) {
 void PlotBode(const std::filesystem::path& dir, const std::string& name, const std::string& title,
               const std::string& csv_file, const std::vector<BodeVariant>& variants,
               const std::array<double, 4>& phase_span_deg) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const BodeVariant& v : variants)
+    list.push_back({{"name", v.name}, {"linear_points", v.linear_points}, {"sine_points", v.sine_points}});
+  DrawPlot(dir, {{"type", "bode"}, {"name", name}, {"title", title}, {"csv", csv_file}, {"variants", list},
+                 {"phase_span_deg", phase_span_deg}});
+}
+
+std::string BodeScript(const nlohmann::json& plot, const std::string& output, PlotDataFiles& files) {
   constexpr int kOutputs = 4;
+  std::vector<BodeVariant> variants;
+  for (const nlohmann::json& v : plot.at("variants"))
+    variants.push_back({v.at("name").get<std::string>(), v.at("linear_points").get<int>(),
+                        v.at("sine_points").get<int>()});
+  std::array<double, kOutputs> phase_span_deg;
+  for (int o = 0; o < kOutputs; ++o) phase_span_deg[o] = PlotNumber(plot.at("phase_span_deg").at(o));
+  const std::string csv_file = plot.at("csv").get<std::string>();
   struct Panel {
     const char* output;  // frequency.csv's output name
     const char* label;
@@ -38,15 +53,16 @@ void PlotBode(const std::filesystem::path& dir, const std::string& name, const s
   bool both = false;
   for (const BodeVariant& v : variants) both = both || (v.linear_points > 0 && v.sine_points > 0);
   std::ostringstream gp;
-  gp << "# Bode plots of the frequency response: redraw with `gnuplot " << name << ".gp`\n"
+  gp << "# Bode plots of the frequency response: redraw with `gnuplot "
+     << GnuplotQuote(plot.at("name").get<std::string>() + ".gp") << "`\n"
      << "set terminal pngcairo size 1500,1800 font ',10' noenhanced\n"
-     << "set output " << GnuplotQuote(name + ".png") << "\n"
+     << "set output " << GnuplotQuote(output) << "\n"
      << "set datafile separator ','\nset grid\nset logscale x\nset key bottom left opaque\n"
      << "set xlabel 'frequency (Hz)'\n"
      // column(c) of the rows of one variant, method and output; NaN elsewhere
      // (a guard: `every` already selects the series' rows).
      << "sel(v, m, o, c) = (strcol(1) eq v && strcol(2) eq m && strcol(3) eq o) ? column(c) : NaN\n"
-     << "set multiplot layout 4,2 title " << GnuplotQuote(title) << "\n";
+     << "set multiplot layout 4,2 title " << GnuplotQuote(plot.at("title").get<std::string>()) << "\n";
   bool first_panel = true;
   for (int o = 0; o < kOutputs; ++o) {
     const Panel& p = panels[o];
@@ -68,7 +84,7 @@ void PlotBode(const std::filesystem::path& dir, const std::string& name, const s
         for (const auto& [method, with, points, first] : methods) {
           if (points == 0) continue;
           const std::string label = both ? v.name + " (" + method + ")" : v.name;
-          gp << (first_clause ? "" : ", \\\n     ") << GnuplotDataFile(csv_file) << " skip 1 every ::" << first
+          gp << (first_clause ? "" : ", \\\n     ") << PlotDataFile(files, csv_file) << " skip 1 every ::" << first
              << "::" << first + points - 1 << " using 4:(sel(" << GnuplotQuote(v.name) << ", "
              << GnuplotQuote(method) << ", " << GnuplotQuote(p.output) << ", " << column << ")) with " << with
              << style << (first_panel ? " title " + GnuplotQuote(label) : std::string(" notitle"));
@@ -81,8 +97,7 @@ void PlotBode(const std::filesystem::path& dir, const std::string& name, const s
     }
   }
   gp << "unset multiplot\n";
-  WriteFileAtomically(dir / (name + ".gp"), gp.str());
-  RunGnuplot(dir, name + ".gp");
+  return gp.str();
 }
 
 }  // namespace afcis

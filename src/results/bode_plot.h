@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "results/gnuplot.h"
+
 namespace afcis {
 
 // The variants in the order of frequency.csv, whose rows are grouped by variant,
@@ -24,10 +26,13 @@ struct BodeVariant {
 };
 
 // Writes DIR/NAME.gp (reading `csv_file`, relative to DIR) and runs gnuplot to
-// make DIR/NAME.png; a missing gnuplot is a warning (RunGnuplot). phase_span_deg:
+// make DIR/NAME.png; a missing gnuplot is a warning (DrawPlot). phase_span_deg:
 // per output, the extent of the plotted phases, for tics at a multiple of 90 degrees.
 void PlotBode(const std::filesystem::path& dir, const std::string& name, const std::string& title,
               const std::string& csv_file, const std::vector<BodeVariant>& variants,
               const std::array<double, 4>& phase_span_deg);
+
+// The script of a "bode" plot object (PlotBode's arguments as JSON: plot_spec.h).
+std::string BodeScript(const nlohmann::json& plot, const std::string& output, PlotDataFiles& files);
 
 }  // namespace afcis

@@ -63,18 +63,29 @@ std::string FitPlotDataCsv(const ReferenceTrace& trace, const TraceFit& fit) {
 
 
 
-std::string FitPlotScript(const std::string& title, const std::vector<FitPlotPanel>& panels) {
+nlohmann::json FitPlot(const std::string& title, const std::vector<FitPlotPanel>& panels) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const FitPlotPanel& p : panels)
+    list.push_back({{"csv", p.csv}, {"title", p.title}, {"signal", p.signal}, {"residual", p.residual}});
+  return {{"type", "fit"}, {"name", "fit"}, {"title", title}, {"panels", list}};
+}
+
+std::string FitScript(const nlohmann::json& plot, const std::string& output, PlotDataFiles& files) {
   constexpr int kTitle = 40, kMain = 240, kStrip = 150;  // pixels
+  std::vector<FitPlotPanel> panels;
+  for (const nlohmann::json& p : plot.at("panels"))
+    panels.push_back({p.at("csv").get<std::string>(), p.at("title").get<std::string>(),
+                      p.at("signal").get<std::string>(), p.at("residual").get<bool>()});
   int total = kTitle;
   for (const FitPlotPanel& p : panels) total += kMain + (p.residual ? kStrip : 0);
   std::ostringstream gp;
   gp << "# Measured against fitted signals: redraw with `gnuplot fit.gp`\n"
      << "set terminal pngcairo size 1200," << total << " font ',10' noenhanced\n"
-     << "set output 'fit.png'\n"
+     << "set output " << GnuplotQuote(output) << "\n"
      << "set datafile separator ','\n"
      << "set datafile missing 'NaN'\n"
      << "set key top right\nset grid\nset xlabel 'time (s)'\n"
-     << "set multiplot title " << GnuplotQuote(title) << "\n";
+     << "set multiplot title " << GnuplotQuote(plot.at("title").get<std::string>()) << "\n";
   int top = kTitle;  // pixels from the top already used
   auto place = [&](int height) {
     gp << "set origin 0," << static_cast<double>(total - top - height) / total << "\nset size 1,"
@@ -82,17 +93,18 @@ std::string FitPlotScript(const std::string& title, const std::vector<FitPlotPan
     top += height;
   };
   for (const FitPlotPanel& p : panels) {
+    const std::string measured = GnuplotQuote(p.signal + "_measured"), fitted = GnuplotQuote(p.signal + "_fitted");
     place(kMain);
     gp << "set title " << GnuplotQuote(p.title) << "\nset ylabel " << GnuplotQuote(p.signal)
-       << "\nplot " << GnuplotDataFile(p.csv) << " using 'time_s':'" << p.signal
-       << "_measured' with lines lc rgb '#888888' lw 1 title 'measured', \\\n     "
-       << GnuplotDataFile(p.csv) << " using 'time_s':'" << p.signal
-       << "_fitted' with lines lc rgb '#cc0000' lw 1.5 title 'fitted'\n";
+       << "\nplot " << PlotDataFile(files, p.csv) << " using 'time_s':" << measured
+       << " with lines lc rgb '#888888' lw 1 title 'measured', \\\n     "
+       << PlotDataFile(files, p.csv) << " using 'time_s':" << fitted
+       << " with lines lc rgb '#cc0000' lw 1.5 title 'fitted'\n";
     if (!p.residual) continue;
     place(kStrip);
-    gp << "unset title\nset ylabel 'fitted - measured'\nplot " << GnuplotDataFile(p.csv)
-       << " using 'time_s':(column('" << p.signal << "_fitted') - column('" << p.signal
-       << "_measured')) with lines lc rgb '#3366cc' lw 0.5 notitle\n";
+    gp << "unset title\nset ylabel 'fitted - measured'\nplot " << PlotDataFile(files, p.csv)
+       << " using 'time_s':(column(" << fitted << ") - column(" << measured
+       << ")) with lines lc rgb '#3366cc' lw 0.5 notitle\n";
   }
   gp << "unset multiplot\n";
   return gp.str();

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "results/gnuplot.h"
 #include "study/fit_spec.h"
 #include "tuners/hydraulic_fit.h"
 
@@ -21,9 +22,11 @@ struct FitPlotPanel {
   bool residual = true;  // draw fitted - measured (not when it is below the CSV's precision)
 };
 
-// One panel per trace and signal (measured grey, fitted red) with, below it,
-// a strip of fitted - measured on its own scale.
-std::string FitPlotScript(const std::string& title, const std::vector<FitPlotPanel>& panels);
+// The "fit" plot object (plot_spec.h): one panel per trace and signal
+// (measured grey, fitted red) with, below it, a strip of fitted - measured on
+// its own scale; FitScript is its script.
+nlohmann::json FitPlot(const std::string& title, const std::vector<FitPlotPanel>& panels);
+std::string FitScript(const nlohmann::json& plot, const std::string& output, PlotDataFiles& files);
 
 // An [actuator] section with every hydraulic parameter, fitted or held, that LoadStudy reads.
 std::string FittedActuatorToml(const Study& study, const FitSpec& spec,

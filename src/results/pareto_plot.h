@@ -8,11 +8,15 @@
 
 #include <filesystem>
 
+#include "results/gnuplot.h"
 #include "results/pareto_report.h"
 
 namespace afcis {
 
-// Writes DIR/front.gp (reading DIR/history.csv and DIR/front.csv) and runs gnuplot.
+// Draws DIR/front.png (script DIR/front.gp: plot_spec.h) from DIR/history.csv and DIR/front.csv.
 void PlotParetoFront(const std::filesystem::path& dir, const ParetoReportInputs& in);
+
+// The script of a "pareto_front" plot object (what PlotParetoFront draws, as JSON).
+std::string ParetoFrontScript(const nlohmann::json& plot, const std::string& output, PlotDataFiles& files);
 
 }  // namespace afcis

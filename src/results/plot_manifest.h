@@ -1,6 +1,7 @@
-// The gnuplot scripts a run wrote, recorded in its summary.json ("plot_scripts":
-// [{"path": "variants/AFC/signals.gp", "fnv1a64": "..."}]) so that `afcis report`
-// redraws exactly those, unchanged, and nothing else it finds in a folder.
+// The plots a run drew, recorded in its summary.json ("plots": [{"script":
+// "variants/AFC/signals.gp", "plot": {...}}], plot_spec.h) so that `afcis
+// report` redraws exactly those from the recorded objects: it builds each
+// script again and runs no file it finds in the folder.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -11,18 +12,19 @@
 
 namespace afcis {
 
-// Every *.gp file under run_dir (paths relative to it, sorted) with its hash.
+// Every DrawPlot script under run_dir (paths relative to it, sorted) with the
+// plot object its first line records. Reads only that line of regular files.
 nlohmann::json PlotManifest(const std::filesystem::path& run_dir);
 
-struct ManifestScript {
-  std::filesystem::path file;  // inside run_dir
-  std::string problem;         // empty: the script is as the run wrote it
+struct ManifestPlot {
+  std::filesystem::path script;  // inside run_dir
+  nlohmann::json plot;           // its "name" the script's
+  std::string problem;           // empty: the plot can be drawn
 };
 
-// The scripts a manifest lists, each checked: a relative path without "..",
-// inside run_dir once symbolic links are resolved, a regular file whose hash is
-// the recorded one. A script that fails a check says why in `problem`.
-std::vector<ManifestScript> CheckPlotManifest(const nlohmann::json& manifest,
-                                              const std::filesystem::path& run_dir);
+// The plots a manifest lists, each checked: a relative path without "..", its
+// folder a folder inside run_dir (no link out of it), the script's name a plain
+// name, a plot object. A plot that fails a check says why in `problem`.
+std::vector<ManifestPlot> CheckPlotManifest(const nlohmann::json& manifest, const std::filesystem::path& run_dir);
 
 }  // namespace afcis

@@ -5,8 +5,8 @@
 #include <set>
 #include <sstream>
 
-#include "results/atomic_file.h"
 #include "results/gnuplot.h"
+#include "results/plot_spec.h"
 #include "results/report_table.h"
 #include "study/study_keys.h"
 
@@ -76,25 +76,49 @@ std::string AxisLabel(const std::string& path) {
 
 void PlotSweep(const std::filesystem::path& dir, const std::string& title, const SweepSpec& spec,
                const std::string& zname, const std::string& zunit) {
+  json variables = json::array();
+  for (const SweepVariable& v : spec.variables)
+    variables.push_back({{"path", v.path}, {"lower", v.lower}, {"upper", v.upper}, {"log_scale", v.log_scale},
+                         {"choices", v.choices}});
+  DrawPlot(dir, {{"type", "sweep"}, {"name", "sweep"}, {"title", title}, {"zname", zname}, {"zunit", zunit},
+                 {"metrics", spec.metrics.size()}, {"objective", spec.objective.has_value()},
+                 {"variables", variables}});
+}
+
+std::string SweepScript(const json& plot, const std::string& output, PlotDataFiles& files) {
+  std::vector<SweepVariable> variables;
+  for (const json& v : plot.at("variables")) {
+    SweepVariable s;
+    s.path = v.at("path").get<std::string>();
+    s.lower = PlotNumber(v.at("lower"));
+    s.upper = PlotNumber(v.at("upper"));
+    s.log_scale = v.at("log_scale").get<bool>();
+    s.choices = v.at("choices").get<std::vector<std::string>>();
+    variables.push_back(std::move(s));
+  }
+  const std::string title = plot.at("title").get<std::string>(), zname = plot.at("zname").get<std::string>(),
+                    zunit = plot.at("zunit").get<std::string>();
+  const bool objective = plot.at("objective").get<bool>();
+  const std::string points = PlotDataFile(files, "points.csv");
   std::vector<int> numeric, categorical;  // points.csv columns (1-based) of the variables
-  for (std::size_t i = 0; i < spec.variables.size(); ++i)
-    (spec.variables[i].choices.empty() ? numeric : categorical).push_back(static_cast<int>(i) + 2);
-  const int nv = static_cast<int>(spec.variables.size()), nm = static_cast<int>(spec.metrics.size());
-  const int z = nv + 2 + (spec.objective ? nm : 0);
-  const int feasible = nv + 2 + nm + (spec.objective ? 1 : 0);
+  for (std::size_t i = 0; i < variables.size(); ++i)
+    (variables[i].choices.empty() ? numeric : categorical).push_back(static_cast<int>(i) + 2);
+  const int nv = static_cast<int>(variables.size()), nm = plot.at("metrics").get<int>();
+  const int z = nv + 2 + (objective ? nm : 0);
+  const int feasible = nv + 2 + nm + (objective ? 1 : 0);
   const std::string zlabel = zname + (zunit.empty() ? "" : " (" + zunit + ")");
-  auto var = [&](int column) -> const SweepVariable& { return spec.variables[column - 2]; };
+  auto var = [&](int column) -> const SweepVariable& { return variables[column - 2]; };
   auto only = [&](bool ok, const std::string& expr) {
     return "(" + Col(feasible) + (ok ? " == 1" : " == 0") + " ? " + expr + " : NaN)";
   };
   std::ostringstream gp;
   gp << "# Sweep plot: redraw with `gnuplot sweep.gp`; infeasible points: red crosses (red lines on parallel axes)\n"
-     << "set terminal pngcairo size 1200,800 font ',10' noenhanced\nset output 'sweep.png'\n"
+     << "set terminal pngcairo size 1200,800 font ',10' noenhanced\nset output " << GnuplotQuote(output) << "\n"
      << "set datafile separator ','\nset grid\nset key outside right\n"
      << "set title " << GnuplotQuote(title + ": " + zname) << "\n";
   // One series per value of the first categorical variable (all points if none).
   std::vector<std::string> groups{""};
-  if (!categorical.empty()) groups = spec.variables[categorical[0] - 2].choices;
+  if (!categorical.empty()) groups = variables[categorical[0] - 2].choices;
   auto select = [&](const std::string& g, const std::string& expr) {
     if (g.empty()) return "(" + expr + ")";
     return "(strcol(" + std::to_string(categorical[0]) + ") eq " + GnuplotQuote(g) + " ? " + expr + " : NaN)";
@@ -104,10 +128,10 @@ void PlotSweep(const std::filesystem::path& dir, const std::string& title, const
     gp << AxisCommands(var(numeric[0]), "x") << "set xlabel " << GnuplotQuote(AxisLabel(var(numeric[0]).path))
        << "\nset ylabel " << GnuplotQuote(zlabel) << "\nplot ";
     for (std::size_t g = 0; g < groups.size(); ++g)
-      gp << (g ? ", " : "") << "'points.csv' using " << numeric[0] << ":"
+      gp << (g ? ", " : "") << points << " using " << numeric[0] << ":"
          << select(groups[g], only(true, Col(z))) << " with linespoints title "
          << GnuplotQuote(groups[g].empty() ? zname : groups[g]);
-    gp << ", 'points.csv' using " << numeric[0] << ":" << only(false, Col(z)) << cross << "\n";
+    gp << ", " << points << " using " << numeric[0] << ":" << only(false, Col(z)) << cross << "\n";
   } else if (numeric.size() == 2) {
     const int rows = static_cast<int>(std::ceil(groups.size() / 2.0));
     gp << "set multiplot layout " << rows << "," << std::min<std::size_t>(2, groups.size()) << "\n"
@@ -116,9 +140,9 @@ void PlotSweep(const std::filesystem::path& dir, const std::string& title, const
        << "\nset ylabel " << GnuplotQuote(AxisLabel(var(numeric[1]).path)) << "\nset cblabel "
        << GnuplotQuote(zlabel) << "\n";
     for (const std::string& g : groups)
-      gp << "set title " << GnuplotQuote(g.empty() ? zname : g) << "\nplot 'points.csv' using " << numeric[0]
+      gp << "set title " << GnuplotQuote(g.empty() ? zname : g) << "\nplot " << points << " using " << numeric[0]
          << ":" << select(g, only(true, Col(numeric[1]))) << ":" << z
-         << " with points pt 5 ps 2 palette notitle, 'points.csv' using " << numeric[0] << ":"
+         << " with points pt 5 ps 2 palette notitle, " << points << " using " << numeric[0] << ":"
          << select(g, only(false, Col(numeric[1]))) << cross << "\n";
     gp << "unset multiplot\n";
   } else {
@@ -142,14 +166,13 @@ void PlotSweep(const std::filesystem::path& dir, const std::string& title, const
     gp << "plot ";
     for (std::size_t a = 0; a < axes.size(); ++a) {
       const std::string label = a + 1 == axes.size() ? zlabel : AxisLabel(var(axes[a]).path);
-      gp << (a ? ", " : "") << "'points.csv' using "
+      gp << (a ? ", " : "") << points << " using "
          << (log_axis(a) ? "(log10(" + Col(axes[a]) + "))" : std::to_string(axes[a])) << ":" << colour
          << " lc rgb variable title " << GnuplotQuote(log_axis(a) ? "log10 " + label : label);
     }
     gp << "\n";
   }
-  WriteFileAtomically(dir / "sweep.gp", gp.str());
-  RunGnuplot(dir, "sweep.gp");
+  return gp.str();
 }
 
 }  // namespace afcis

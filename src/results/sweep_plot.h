@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "results/catalog.h"
+#include "results/gnuplot.h"
 #include "study/sweep_spec.h"
 
 namespace afcis {
@@ -29,9 +30,12 @@ SweepFeasibility SweepFeasibilityOf(const SweepSpec& spec, const std::vector<Eva
 // "controller.kp (N/m)": the path and the unit of its study key.
 std::string AxisLabel(const std::string& path);
 
-// Writes DIR/sweep.gp and runs gnuplot on it (points.csv in DIR, columns:
+// Draws DIR/sweep.png (script DIR/sweep.gp: plot_spec.h) (points.csv in DIR, columns:
 // point, the variables, spec.metrics, [objective], feasible, diverged).
 void PlotSweep(const std::filesystem::path& dir, const std::string& title, const SweepSpec& spec,
                const std::string& ranked_name, const std::string& ranked_unit);
+
+// The script of a "sweep" plot object (PlotSweep's arguments as JSON: plot_spec.h).
+std::string SweepScript(const nlohmann::json& plot, const std::string& output, PlotDataFiles& files);
 
 }  // namespace afcis

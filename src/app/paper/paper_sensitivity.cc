@@ -8,7 +8,7 @@
 #include "control/input_shaper.h"
 #include "control/shaper_sensitivity.h"
 #include "results/atomic_file.h"
-#include "results/gnuplot.h"
+#include "results/plot_spec.h"
 #include "results/report_table.h"
 
 namespace afcis {
@@ -17,28 +17,6 @@ namespace {
 using json = nlohmann::json;
 
 const std::vector<std::string> kTypes{"zv", "zvd", "zvdd", "ei"};
-
-void PlotSensitivity(const std::filesystem::path& dir, const std::vector<std::string>& types) {
-  std::ostringstream gp;
-  gp << "# Shaper sensitivity: redraw with `gnuplot sensitivity.gp`\n"
-     << "set terminal pngcairo size 1400,600 font ',10' noenhanced\n"
-     << "set output 'sensitivity.png'\nset datafile separator ','\nset grid\n"
-     << "set multiplot layout 1,2\n"
-     << "set title 'Residual vibration of the impulse sequence (docs/model.md section 3)'\n"
-     << "set xlabel 'mode frequency / design frequency'\nset ylabel 'V (-)'\n"
-     << "set arrow 1 from graph 0, first 0.05 to graph 1, first 0.05 nohead dt 2\nplot ";
-  for (std::size_t i = 0; i < types.size(); ++i)
-    gp << (i ? ", " : "") << "'sensitivity.csv' using 1:" << i + 2 << " with lines lw 2 title '"
-       << types[i] << "'";
-  gp << "\nunset arrow 1\nset title 'Closed loop, nonlinear plant: RMS body acceleration'\n"
-     << "set xlabel 'shaper frequency error (%)'\nset ylabel 'RMS body acceleration (m/s^2)'\nplot ";
-  for (std::size_t i = 0; i < types.size(); ++i)
-    gp << (i ? ", " : "") << "'closed_loop.csv' using ($1*100):" << i + 2
-       << " with linespoints lw 2 title '" << types[i] << "'";
-  gp << "\nunset multiplot\n";
-  WriteFileAtomically(dir / "sensitivity.gp", gp.str());
-  RunGnuplot(dir, "sensitivity.gp");
-}
 
 // V(r) of each type at the design mode, r = f / f_design from 0.5 to 1.5.
 std::string SensitivityCsv(const ShaperMode& design) {
@@ -89,7 +67,7 @@ json RunShaperSensitivity(const PaperRun& run) {
     cl << "\n";
   }
   WriteFileAtomically(dir / "closed_loop.csv", cl.str());
-  PlotSensitivity(dir, kTypes);
+  DrawPlot(dir, {{"type", "sensitivity"}, {"name", "sensitivity"}, {"types", kTypes}});
   return {{"closed_loop_rms_body_acc", closed_json}, {"frequency_errors", errors}};
 }
 
