@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <map>
 #include <optional>
 #include <string>
@@ -10,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "base/bounded_input.h"
 #include "base/number_text.h"
 #include "objectives/metrics.h"
 #include "results/run_folder.h"
@@ -21,12 +21,27 @@ namespace {
 namespace fs = std::filesystem;
 using Flat = std::map<std::string, nlohmann::json>;
 
+// A FIFO or a device named summary.json is not read (it would block or never
+// end); JSON nested deeper than kMaxJsonDepth is not a summary afcis wrote.
 nlohmann::json ReadSummary(const fs::path& dir) {
-  std::ifstream in(dir / "summary.json");
-  nlohmann::json summary = nlohmann::json::parse(in, nullptr, false);
+  nlohmann::json summary;
+  std::string why;
+  try {
+    summary = ParseBoundedJson(ReadRegularFile(dir / "summary.json", kMaxSummaryBytes));
+  } catch (const std::runtime_error& e) {
+    why = std::string(" (") + e.what() + ")";
+  }
   if (!IsRunFolder(dir) || !summary.is_object())
-    throw StudyError(dir.string() + ": not a finished run folder (no study.toml with a readable summary.json)");
+    throw StudyError(dir.string() + ": not a finished run folder (no study.toml with a readable summary.json" +
+                     (why.empty() ? std::string(", at most ") + std::to_string(kMaxJsonDepth) + " levels deep" : why) +
+                     ")");
   return summary;
+}
+
+// summary[key] when it is a string, else "?".
+std::string TextOf(const nlohmann::json& summary, const char* key) {
+  const auto it = summary.find(key);
+  return it != summary.end() && it->is_string() ? it->get<std::string>() : "?";
 }
 
 // Leaves by dotted path; an array element that has a "name" is keyed by it.
@@ -70,8 +85,8 @@ int RunDiff(const fs::path& a, const fs::path& b) {
   Flatten(sa.value("configuration", nlohmann::json::object()), "", ca);
   Flatten(sb.value("configuration", nlohmann::json::object()), "", cb);
   std::printf("A: %s (%s, %s)\nB: %s (%s, %s)\n\nstudy keys that differ:\n", a.c_str(),
-              sa.value("study", "?").c_str(), sa.value("run_id", "?").c_str(), b.c_str(),
-              sb.value("study", "?").c_str(), sb.value("run_id", "?").c_str());
+              TextOf(sa, "study").c_str(), TextOf(sa, "run_id").c_str(), b.c_str(), TextOf(sb, "study").c_str(),
+              TextOf(sb, "run_id").c_str());
   Flat keys = ca;
   keys.insert(cb.begin(), cb.end());
   int differing = 0;

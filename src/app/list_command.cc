@@ -4,11 +4,11 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 
 #include <nlohmann/json.hpp>
 
 #include "app/run_command.h"
+#include "base/bounded_input.h"
 #include "base/number_text.h"
 #include "results/catalog.h"
 #include "results/run_folder.h"
@@ -29,8 +29,12 @@ std::string StatusNow(const RunRow& r, const fs::path& dir) {
 
 std::string EvaluationsText(const RunRow& r, const fs::path& dir) {
   if (r.kind != "fit") return std::to_string(r.evaluations);
-  std::ifstream in(dir / "summary.json");
-  const nlohmann::json summary = nlohmann::json::parse(in, nullptr, false);
+  nlohmann::json summary;
+  try {
+    summary = ParseBoundedJson(ReadRegularFile(dir / "summary.json", kMaxSummaryBytes));
+  } catch (const std::runtime_error&) {
+    return "-";  // not a file afcis wrote (a FIFO is not read)
+  }
   if (summary.is_object() && summary.contains("iterations") && summary["iterations"].is_number())
     return std::to_string(summary["iterations"].get<long>()) + " it";
   return "-";

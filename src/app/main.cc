@@ -95,6 +95,16 @@ void AddMemoryOption(CLI::App* cmd, Options& o) {
             const std::size_t first = text.find_first_not_of(" \t");
             const std::string bad = "must be a size above 0, e.g. 16GiB";
             if (first == std::string::npos || text[first] == '-' || text[first] == '+') return bad;
+            // A decimal number and a unit: no hex ("0x10" is not 16 B), nothing beyond 2^64 - 1 bytes
+            // (CLI11 would saturate it).
+            const std::size_t number_end = text.find_first_not_of("0123456789.", first);
+            const std::string number = text.substr(first, number_end - first);
+            std::string unit = "1" + (number_end == std::string::npos ? std::string() : text.substr(number_end));
+            if (number.empty() || number.front() == '.' || number.find('.') != number.rfind('.') ||
+                !CLI::AsSizeValue(false)(unit).empty())
+              return bad;
+            if (std::stold(number) * std::stold(unit) >= 18446744073709551616.0L)
+              return "must be below 2^64 bytes (16 EiB)";
             if (std::string error = CLI::AsSizeValue(false)(text); !error.empty()) return error;
             return text == "0" ? bad : std::string();
           },
@@ -116,6 +126,7 @@ int Simulate(const Options& o) {
       afcis::SimulatedStudy(afcis::LoadStudy(o.study, o.overrides), o.variant, o.scenario);
   const fs::path out = o.out.empty() ? DefaultOutDir(study, "simulate") : o.out;
   afcis::ClaimRunFolder(out, study.meta.name, false);
+  if (fs::is_directory(out)) afcis::EmptyRunFolder(out);
   const afcis::SimulateResult r = afcis::RunSimulate(study, out, o.noise);
   if (!o.quiet) {
     std::printf("%s: %ld samples in %.3f s%s\n", study.meta.name.c_str(), r.outcome.rows,

@@ -1,5 +1,8 @@
 #include "app/run_command.h"
 
+#include <sys/stat.h>
+
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
 
@@ -30,6 +33,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// Makes `dir` (its parents as needed) unless it exists: false when it does.
+bool MakeNewFolder(const fs::path& dir) {
+  std::error_code ec;
+  fs::create_directories(dir.parent_path(), ec);
+  return ::mkdir(dir.c_str(), 0755) == 0 || errno != EEXIST;  // another error: PrepareOutputDirectory says it
+}
 
 // The seed the run uses: --seed, else the study's [tune] or [sweep] seed.
 std::uint64_t EffectiveSeed(const Study& study, const RunOptions& options) {
@@ -145,15 +154,25 @@ RunSummary RunStudy(const Study& study, const RunOptions& options,
     summary.run_id = previous->run_id;
     dir = RunDirOf(options.results_root, previous->run_dir);
     started = previous->started;
+    // The catalogue is data someone may have edited: the folder a row names
+    // must hold the run's study.toml, or nothing is written there.
+    std::error_code ec;
+    if (!fs::is_regular_file(fs::symlink_status(dir / "study.toml", ec)))
+      throw StudyError("--resume: run " + previous->run_id + " of " + catalog_file.string() + " names the folder " +
+                       dir.string() + ", which holds no study.toml of a run (the folder was removed, or the "
+                       "catalogue row edited): not resumed");
   } else {
-    // Unique in the catalogue and, without --out, as a directory name.
+    // Unique in the catalogue and, without --out, as a directory name: the
+    // folder is made here (mkdir: of two runs in the same second, one gets
+    // it, the other the next name), the catalogue row picks another id if a
+    // concurrent run took this one meanwhile (Catalog::BeginRun).
     const std::string base_id = UtcNow("%Y%m%dT%H%M%SZ") + "-" + hash.substr(0, 8);
     summary.run_id = base_id;
     auto taken = [&] {
       return catalog.HasRunId(summary.run_id) ||
-             (options.out.empty() && fs::exists(options.results_root / study.meta.name / summary.run_id));
+             (options.out.empty() && !MakeNewFolder(options.results_root / study.meta.name / summary.run_id));
     };
-    for (int n = 2; taken(); ++n) summary.run_id = base_id + "-" + std::to_string(n);
+    for (int n = 2; taken() && n < 100000; ++n) summary.run_id = base_id + "-" + std::to_string(n);
     dir = options.out.empty() ? options.results_root / study.meta.name / summary.run_id : options.out;
   }
   summary.run_dir = dir;
@@ -161,12 +180,14 @@ RunSummary RunStudy(const Study& study, const RunOptions& options,
   PrepareOutputDirectory(dir);
   TakeRunLock(dir);
   RunEndGuard guard(catalog, run, dir);
+  if (!options.resume) EmptyRunFolder(dir);
   WriteFileAtomically(dir / "study.toml", ResolvedStudyToml(study));
   if (options.resume)
     catalog.ReopenRun(run);
   else
     run = catalog.BeginRun({0, summary.run_id, study.meta.name, StudyKindName(study.meta.kind), hash, seed,
-                            started, "", "", RunDirInCatalog(options.results_root, dir), 0});
+                            started, "", "", RunDirInCatalog(options.results_root, dir), 0},
+                           &summary.run_id);
 
   RunContext ctx;
   ctx.run_dir = dir;
@@ -207,7 +228,7 @@ RunSummary RunStudy(const Study& study, const RunOptions& options,
   result["version"] = VersionJson();
   result["source"] = study.source.string();
   result["configuration"] = ConfigurationJson(study);
-  result["plot_scripts"] = PlotManifest(dir);
+  result["plots"] = PlotManifest(dir);
   const std::string summary_text = result.dump(2) + "\n";
   WriteFileAtomically(dir / "summary.json", summary_text);
   // From the summary as written, exactly as `afcis report` rebuilds it.

@@ -21,6 +21,7 @@
 #include "results/sweep_plot.h"
 #include "parallel/wire_format.h"
 #include "objectives/simulate_metrics.h"
+#include "base/bounded_input.h"
 #include "base/parallel_for.h"
 
 namespace afcis {
@@ -257,7 +258,15 @@ json RunSweep(const Study& study, const RunContext& ctx, Catalog& catalog, long 
   const long n = design.size();
   CheckSweepPoints(study, spec, design, ctx);
 
-  const MissingPoints missing(n, catalog.PointIndices(run), spec.chunk);
+  // The catalogue is data someone may have edited: a stored point outside the
+  // design is refused, not adopted.
+  const std::vector<long> stored = catalog.PointIndices(run);
+  for (long idx : stored)
+    if (idx < 0 || idx >= n)
+      throw StudyError("--resume: results catalogue run #" + std::to_string(run) + " holds sweep point " +
+                       std::to_string(idx) + ", outside the design's points 0 to " + std::to_string(n - 1) +
+                       " (an edited catalogue?): not resumed");
+  const MissingPoints missing(n, stored, spec.chunk);
   Progress progress("sweep " + study.meta.name, missing.count(), ctx.quiet, ctx.interrupted);
   long finished = 0;
   const auto start = std::chrono::steady_clock::now();
@@ -284,7 +293,10 @@ json RunSweep(const Study& study, const RunContext& ctx, Catalog& catalog, long 
   const EvaluationRow* best = nullptr;
   const EvaluationRow* worst = nullptr;
   for (const EvaluationRow& r : rows) {
-    const json p = json::parse(r.parameters), m = json::parse(r.metrics);
+    const json p = ParseBoundedJson(r.parameters), m = ParseBoundedJson(r.metrics);
+    if (!p.is_object() || !m.is_object())
+      throw StudyError("results catalogue run #" + std::to_string(run) + ", sweep point " + std::to_string(r.idx) +
+                       ": its parameters or metrics are not a JSON object (an edited or corrupt catalogue row)");
     csv << r.idx;
     for (const SweepVariable& v : spec.variables) {
       const json& x = p[v.path];

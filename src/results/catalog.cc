@@ -171,20 +171,39 @@ void Catalog::Execute(const char* sql) const {
     throw std::runtime_error("results catalogue: " + ErrorOf(db_.get()));
 }
 
-long Catalog::BeginRun(const RunRow& run) {
+long Catalog::BeginRun(const RunRow& run, std::string* run_id) {
   std::lock_guard lock(mutex_);
-  Statement s = Prepare(db_.get(),
-                        "INSERT INTO runs (run_id, study, kind, study_hash, seed, started, status, "
-                        "run_dir) VALUES (?, ?, ?, ?, ?, ?, 'running', ?)");
-  Bind(s.get(), 1, run.run_id);
-  Bind(s.get(), 2, run.study);
-  Bind(s.get(), 3, run.kind);
-  Bind(s.get(), 4, run.study_hash);
-  sqlite3_bind_int64(s.get(), 5, static_cast<sqlite3_int64>(run.seed));
-  Bind(s.get(), 6, run.started.empty() ? UtcNow() : run.started);
-  Bind(s.get(), 7, run.run_dir);
-  if (sqlite3_step(s.get()) != SQLITE_DONE) Fail(db_.get(), "insert run " + run.run_id);
-  return static_cast<long>(sqlite3_last_insert_rowid(db_.get()));
+  // Another process may have taken run.run_id since it was chosen: then the
+  // next free one of run_id-2, run_id-3, ..., looked up and inserted in one
+  // write transaction (BEGIN IMMEDIATE: concurrent runs take turns).
+  Execute("BEGIN IMMEDIATE;");
+  try {
+    std::string id = run.run_id;
+    for (int n = 2; run_id && n < 100000; ++n) {
+      Statement probe = Prepare(db_.get(), "SELECT 1 FROM runs WHERE run_id = ?");
+      Bind(probe.get(), 1, id);
+      if (sqlite3_step(probe.get()) != SQLITE_ROW) break;
+      id = run.run_id + "-" + std::to_string(n);
+    }
+    Statement s = Prepare(db_.get(),
+                          "INSERT INTO runs (run_id, study, kind, study_hash, seed, started, status, "
+                          "run_dir) VALUES (?, ?, ?, ?, ?, ?, 'running', ?)");
+    Bind(s.get(), 1, id);
+    Bind(s.get(), 2, run.study);
+    Bind(s.get(), 3, run.kind);
+    Bind(s.get(), 4, run.study_hash);
+    sqlite3_bind_int64(s.get(), 5, static_cast<sqlite3_int64>(run.seed));
+    Bind(s.get(), 6, run.started.empty() ? UtcNow() : run.started);
+    Bind(s.get(), 7, run.run_dir);
+    if (sqlite3_step(s.get()) != SQLITE_DONE) Fail(db_.get(), "insert run " + id);
+    const long row = static_cast<long>(sqlite3_last_insert_rowid(db_.get()));
+    Execute("COMMIT;");
+    if (run_id) *run_id = id;
+    return row;
+  } catch (...) {
+    sqlite3_exec(db_.get(), "ROLLBACK;", nullptr, nullptr, nullptr);
+    throw;
+  }
 }
 
 void Catalog::FinishRun(long run, const std::string& status) {

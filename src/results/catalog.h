@@ -52,8 +52,9 @@ class Catalog {
   // file and writes nothing (afcis list). Throws std::runtime_error.
   explicit Catalog(const std::filesystem::path& file, CatalogAccess access = CatalogAccess::kReadWrite);
 
-  // Inserts a run with status "running"; returns its id.
-  long BeginRun(const RunRow& run);
+  // Inserts a run with status "running"; returns its id. With `run_id`, a
+  // run_id another run took is replaced by the next free run_id-N, written there.
+  long BeginRun(const RunRow& run, std::string* run_id = nullptr);
   void FinishRun(long run, const std::string& status);
   // One transaction for the batch. Thread-safe.
   void AddEvaluations(long run, const std::vector<EvaluationRow>& rows);

@@ -11,6 +11,7 @@
 
 #include <toml++/toml.h>
 
+#include "base/bounded_input.h"
 #include "study/study_error.h"
 
 namespace afcis {
@@ -82,16 +83,32 @@ void ClaimRunFolder(const fs::path& dir, const std::string& study_name, bool res
   std::string holder;
   if (ReadRunLock(dir, &holder) == LockState::kAlive)
     throw StudyError(prefix + "another process (" + holder + ") is running in it");
-  if (resume) return;
-  for (const fs::directory_entry& e : fs::directory_iterator(dir)) fs::remove_all(e.path());
+}
+
+void EmptyRunFolder(const fs::path& dir) {
+  std::error_code ec;
+  for (auto it = fs::directory_iterator(dir, ec); !ec && it != fs::directory_iterator(); it.increment(ec))
+    if (it->path().filename() != "run.lock" && fs::remove_all(it->path(), ec) == static_cast<std::uintmax_t>(-1))
+      break;
+  if (ec)
+    throw StudyError("--out " + dir.string() + ": cannot empty the run folder for the new run (" + ec.message() +
+                     "; is another process writing in it?)");
 }
 
 LockState ReadRunLock(const fs::path& dir, std::string* holder) {
-  std::ifstream in(dir / "run.lock");
+  // Only a regular file is a lock: a FIFO named run.lock is not read (it would
+  // block). pid 0 or below names no process (kill(0) signals the caller's group).
+  std::istringstream in;
+  try {
+    in.str(ReadRegularFile(dir / "run.lock", 4096));
+  } catch (const std::runtime_error&) {
+    return fs::exists(fs::symlink_status(dir / "run.lock")) ? LockState::kDead : LockState::kNone;
+  }
   long pid = 0;
   std::string host, boot, ticks;
   if (!(in >> pid >> host >> boot)) return LockState::kNone;
   in >> ticks;
+  if (pid <= 0) return LockState::kDead;
   if (holder) *holder = "pid " + std::to_string(pid) + " on " + host;
   if (host != HostName()) return LockState::kOtherHost;
   const bool exists = ::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM;

@@ -20,8 +20,12 @@ namespace afcis {
 bool IsRunFolder(const std::filesystem::path& dir);
 
 // Throws StudyError unless `dir` may take a run of `study_name` (above).
-// Without `resume`, empties a run folder of the same study.
 void ClaimRunFolder(const std::filesystem::path& dir, const std::string& study_name, bool resume);
+
+// Removes everything in `dir` but run.lock, for a new run in a claimed folder
+// (after its run.lock is taken, so that of two runs into one folder the loser
+// removes nothing of the winner's); throws StudyError when it cannot.
+void EmptyRunFolder(const std::filesystem::path& dir);
 
 enum class LockState { kNone, kAlive, kDead, kOtherHost };
 
