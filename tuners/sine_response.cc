@@ -146,6 +146,7 @@ std::vector<std::vector<SinePoint>> SineFrequencyResponse(
   std::vector<ImpulseSequence> shapers;
   for (const SimulationConfig& v : variants) shapers.push_back(DesignShaper(v.shaper));
   ParallelFor(nf, settings.jobs, [&](long i) {
+    if (settings.stop && settings.stop()) return;
     std::vector<SinePoint*> point;
     for (auto& row : result) point.push_back(&row[i]);
     RunFrequency(variants, shapers, frequencies_hz[i], settings, point);

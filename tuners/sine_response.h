@@ -26,6 +26,7 @@ struct SineSettings {
   double settle = 10.0;      // s, >= 0: discarded before the record
   double min_record = 2.0;   // s, > 0: the record holds at least this and one period
   int jobs = 1;              // threads
+  std::function<bool()> stop;  // if set and true, the frequencies not started are skipped (an interrupt)
 };
 
 // The samples of one frequency's run.

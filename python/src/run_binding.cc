@@ -32,6 +32,10 @@ std::string RunStudyFromPython(const PyStudy& s, const std::optional<fs::path>& 
                                bool quiet) {
   if (jobs && (*jobs < 1 || *jobs > 4096))
     throw StudyError("run: jobs = " + std::to_string(*jobs) + ": must be in [1, 4096]");
+  // The CLI's --seed range: seeds are stored as JSON numbers, exact to 2^53.
+  constexpr std::uint64_t kMaxSeed = std::uint64_t{1} << 53;
+  if (seed && *seed > kMaxSeed)
+    throw StudyError("run: seed = " + std::to_string(*seed) + ": not in range 0 to " + std::to_string(kMaxSeed));
   const std::shared_ptr<const Study> study = s.Get();
   RunOptions options;
   options.out = out.value_or(fs::path());

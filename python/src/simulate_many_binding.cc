@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "app/study_checks.h"
 #include "app/sweep_command.h"
 #include "base/number_text.h"
 #include "base/parallel_for.h"
@@ -54,8 +55,15 @@ Column ReadColumn(const Study& study, const std::string& path, const py::handle&
   col.variable.path = path;
   col.variable.lower = 0.0;
   col.variable.upper = 1.0;
-  const py::array as_array = py::module_::import("numpy").attr("asarray")(values);
+  const py::module_ numpy = py::module_::import("numpy");
+  // Values numpy would read otherwise than they are: a masked array's masked
+  // entries (asarray drops the mask), complex numbers (the imaginary part).
+  if (numpy.attr("ma").attr("isMaskedArray")(values).cast<bool>() &&
+      numpy.attr("ma").attr("is_masked")(values).cast<bool>())
+    throw StudyError(Where(path) + ": a masked array with masked values: they are no values (fill or drop them)");
+  const py::array as_array = numpy.attr("asarray")(values);
   const char kind = as_array.dtype().kind();
+  if (kind == 'c') throw StudyError(Where(path) + ": complex values: a study key takes real numbers");
   if (as_array.ndim() != 1) throw StudyError(Where(path) + ": must be a 1-D sequence of values");
   if (kind == 'U' || kind == 'S' || kind == 'O') {
     std::vector<std::string> texts;
@@ -70,7 +78,9 @@ Column ReadColumn(const Study& study, const std::string& path, const py::handle&
           x = std::stod(texts[i], &used);
         } catch (const std::exception&) {
         }
-        if (used == 0 || used != texts[i].size())
+        // Decimal text only: std::stod also reads "0x10" (16) and "inf".
+        if (used == 0 || used != texts[i].size() ||
+            texts[i].find_first_not_of("0123456789+-.eE") != std::string::npos)
           throw StudyError(Where(path) + "[" + std::to_string(i) + "] = \"" + texts[i] + "\": " + path +
                            " takes numbers");
         numbers.append(x);
@@ -120,6 +130,15 @@ Points ReadPoints(const Study& study, const py::dict& points) {
       throw StudyError("simulate_many: points[\"" + c.variable.path + "\"] has " + std::to_string(c.u.size()) +
                        " values, points[\"" + columns.front().variable.path + "\"] " + std::to_string(n) +
                        ": every key needs one value per point");
+  // Each point holds its coordinates, its catalogue row (parameters and
+  // metrics as JSON, about 2 KiB) and its results: refused past the CLI's
+  // default memory limit (half the physical memory) before anything is made.
+  const double bytes = static_cast<double>(n) * (2048.0 + 64.0 * static_cast<double>(columns.size()));
+  if (bytes > static_cast<double>(DefaultMemoryLimit()))
+    throw StudyError("simulate_many: " + std::to_string(n) + " points need about " +
+                     SignificantText(bytes / (1 << 30), 3) + " GiB of memory, more than the limit of " +
+                     SignificantText(static_cast<double>(DefaultMemoryLimit()) / (1 << 30), 3) +
+                     " GiB (half the physical memory): pass fewer points per call");
   p.u.assign(n, std::vector<double>(columns.size()));
   for (std::size_t v = 0; v < columns.size(); ++v) {
     p.spec.variables.push_back(columns[v].variable);

@@ -65,7 +65,13 @@ std::string Bytes(py::handle text) {
 // A Python value as the TOML value of a --set override: bool, int, float
 // (repr: the shortest text that reads back to the same double), a list of
 // them; a str is the CLI's own text (read as TOML if it parses, else bare text).
-std::string TomlValue(py::handle value, bool in_list) {
+// Lists nest at most 64 deep, as the study reader's values (a list that holds
+// itself would recurse for ever).
+std::string TomlValue(py::handle value, bool in_list, int depth = 0) {
+  constexpr int kMaxDepth = 64;
+  if (depth > kMaxDepth)
+    throw py::value_error("an override value nests lists more than " + std::to_string(kMaxDepth) +
+                          " deep (a list that contains itself?)");
   if (py::isinstance<py::bool_>(value)) return value.cast<bool>() ? "true" : "false";
   if (py::isinstance<py::str>(value) || py::isinstance<py::bytes>(value)) {
     if (!in_list) return Bytes(value);
@@ -77,7 +83,7 @@ std::string TomlValue(py::handle value, bool in_list) {
     return py::repr(py::float_(py::reinterpret_borrow<py::object>(value))).cast<std::string>();
   if (py::isinstance<py::sequence>(value)) {
     std::string out = "[";
-    for (py::handle e : value) out += (out.size() > 1 ? ", " : "") + TomlValue(e, true);
+    for (py::handle e : value) out += (out.size() > 1 ? ", " : "") + TomlValue(e, true, depth + 1);
     return out + "]";
   }
   throw py::type_error("an override value must be a bool, int, float, str or a list of them, not " +
@@ -99,6 +105,13 @@ std::vector<std::string> OverrideTexts(const py::object& overrides) {
   return out;
 }
 
+// A file name as the system reads it: a NUL would end it early (the file
+// before it would be read), so it is refused as Python's open() refuses it.
+std::string FilePath(const std::string& name) {
+  if (name.find('\0') != std::string::npos) throw py::value_error("embedded null byte in the study path");
+  return name;
+}
+
 // A str names a file unless it holds a newline or '=' (then it is TOML text);
 // an os.PathLike always names a file.
 PyStudy LoadStudyFrom(const py::object& path_or_text, const py::object& overrides) {
@@ -108,10 +121,10 @@ PyStudy LoadStudyFrom(const py::object& path_or_text, const py::object& override
     const std::string s = Bytes(path_or_text);
     if (s.find('\n') != std::string::npos || s.find('=') != std::string::npos)
       return PyStudy::FromText(s, "<string>", fs::current_path(), std::move(texts));
-    return PyStudy::FromFile(s, std::move(texts));
+    return PyStudy::FromFile(FilePath(s), std::move(texts));
   }
   const py::object fspath = py::module_::import("os").attr("fspath")(path_or_text);
-  return PyStudy::FromFile(Bytes(fspath), std::move(texts));
+  return PyStudy::FromFile(FilePath(Bytes(fspath)), std::move(texts));
 }
 
 py::object JsonToPython(const nlohmann::json& j) {

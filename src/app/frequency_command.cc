@@ -2,13 +2,16 @@
 
 #include <atomic>
 #include <cmath>
+#include <cstdio>
 
+#include "base/interrupted.h"
 #include "base/number_text.h"
 #include "base/parallel_for.h"
 #include "results/atomic_file.h"
 #include "results/bode_plot.h"
 #include "results/frequency_report.h"
 #include "results/progress.h"
+#include "results/run_warnings.h"
 #include "study/frequency_spec.h"
 
 namespace afcis {
@@ -52,7 +55,8 @@ EvaluationRow CatalogRow(long index, const FrequencyVariantResult& v) {
     metrics["body_mode_hz"] = v.body_mode->frequency_hz;
     metrics["body_mode_damping"] = v.body_mode->damping;
   }
-  return {index, 0, v.overrides.dump(), body.gain, v.stable, diverged, metrics.dump()};
+  // An unstable loop has no steady state: its linear "gain" is no result.
+  return {index, 0, v.overrides.dump(), v.stable ? body.gain : std::nan(""), v.stable, diverged, metrics.dump()};
 }
 
 }  // namespace
@@ -81,7 +85,10 @@ json RunFrequency(const Study& study, const RunContext& ctx, Catalog& catalog, l
     settings.amplitude = spec.amplitude;
     settings.settle = spec.settle;
     settings.jobs = ctx.jobs;
+    settings.stop = [&ctx] { return ctx.Interrupted(); };
     const auto sine = SineFrequencyResponse(configs, frequencies, settings, [&] { progress.Update(++done); });
+    // An interrupt between frequencies: the response is incomplete, nothing is kept.
+    if (ctx.Interrupted()) throw Interrupted("frequency: stopped before every frequency of the sine dwell was run");
     for (long i = 0; i < nv; ++i) results[i].sine = sine[i];
   }
   const IsoCheck iso = IsoCheckOf(study, spec);
@@ -107,6 +114,14 @@ json RunFrequency(const Study& study, const RunContext& ctx, Catalog& catalog, l
   catalog.AddEvaluations(run, rows);
 
   json summary = FrequencySummaryJson(results, iso);
+  std::vector<RunWarning> warnings;
+  for (const FrequencyVariantResult& r : results)
+    if (!r.stable)
+      warnings.push_back({"unstable", "variant `" + r.name + "`: the closed loop is unstable (a mode of the "
+                                      "linearised loop has |lambda| >= 1): its linear gains and predicted RMS "
+                                      "describe no steady state"});
+  for (const RunWarning& w : warnings) std::fprintf(stderr, "frequency: warning: %s\n", w.message.c_str());
+  summary["warnings"] = WarningsJson(warnings);
   summary["method"] = FrequencyMethodName(spec.method);
   summary["frequencies"] = {{"low_hz", spec.low}, {"high_hz", spec.high}, {"count", spec.count}};
   if (spec.Sine()) summary["sine"] = {{"amplitude_m", spec.amplitude}, {"settle_s", spec.settle}};

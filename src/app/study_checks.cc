@@ -46,25 +46,36 @@ RunEstimate TuneEstimate(const TuneSpec& spec, const Study& study, int jobs, dou
 
 // The sine roads and the ISO 8608 check stream their rows into accumulators
 // (sine_response.h, iso_road_rms.h): no trace is held, each sine record is as
-// long as PlanSineRecord makes it. Returns the steps directly (records differ).
-RunEstimate FrequencyEstimate(const FrequencySpec& spec, const SimulationConfig& config) {
+// long as PlanSineRecord makes it, and each frequency running (one per job)
+// holds a DFT basis of its record (16 bytes a sample) per variant. Returns the
+// steps directly (records differ).
+RunEstimate FrequencyEstimate(const FrequencySpec& spec, const SimulationConfig& config, int jobs) {
   RunEstimate e;
   const double variants = static_cast<double>(spec.variants.size());
   const double rate = config.controller.rate, substeps = config.simulation.substeps;
+  double bases = 0;  // samples of the longest record, summed over the variants (each its own rate)
   if (spec.Sine()) {
     SineSettings settings;
     settings.amplitude = spec.amplitude;
     settings.settle = spec.settle;
-    for (double f : LogSpacedFrequencies(spec.low, spec.high, spec.count)) {
-      if (!(f > 0 && f < 0.5 * rate)) continue;  // ReadFrequencySpec refuses these
-      const SineRecord r = PlanSineRecord(f, rate, settings);
-      e.steps += variants * static_cast<double>(r.settle_samples + r.record_samples) * substeps;
+    for (const NamedStudy& v : spec.variants) {
+      const double v_rate = v.study.config.controller.rate, v_substeps = v.study.config.simulation.substeps;
+      double longest = 0;
+      for (double f : LogSpacedFrequencies(spec.low, spec.high, spec.count)) {
+        if (!(f > 0 && f < 0.5 * v_rate)) continue;  // ReadFrequencySpec refuses these
+        const SineRecord r = PlanSineRecord(f, v_rate, settings);
+        e.steps += static_cast<double>(r.settle_samples + r.record_samples) * v_substeps;
+        longest = std::max(longest, static_cast<double>(r.record_samples));
+      }
+      bases += longest;
     }
     e.simulations = variants * spec.count;
   }
   e.simulations += variants;  // the ISO 8608 check
   e.steps += variants * (spec.settle + config.simulation.duration) * rate * substeps;
-  e.bytes = variants * spec.count * 1024.0;  // the responses per frequency
+  const double running = std::min<double>(std::max(1, jobs), spec.count);
+  e.bytes = variants * spec.count * 1024.0 +  // the responses per frequency
+            running * bases * 16.0;  // the DFT bases of the records running
   return e;
 }
 
@@ -194,13 +205,17 @@ RunEstimate EstimateRun(const Study& study, int jobs) {
                                      ? static_cast<double>(spec.objectives.size()) + spec.points
                                      : 0;
       e = TuneEstimate(spec.tune, study, jobs, subproblems);
-      if (spec.method != ParetoMethod::kEpsilon)
-        e.simulations += static_cast<double>(spec.population.islands) * spec.population.population *
-                         (spec.population.generations + 1) * spec.tune.scenarios.size();
+      if (spec.method != ParetoMethod::kEpsilon) {
+        const double islands = spec.population.islands, population = spec.population.population;
+        e.simulations += islands * population * (spec.population.generations + 1) * spec.tune.scenarios.size();
+        // Non-dominated sorting lists, per individual, those it dominates: up
+        // to population^2 / 2 indices of 8 bytes per island.
+        e.bytes += islands * population * population * 4.0;
+      }
       break;
     }
     case StudyKind::kSweep: e = SweepEstimate(ReadSweepSpec(study), study, jobs); break;
-    case StudyKind::kFrequency: e = FrequencyEstimate(ReadFrequencySpec(study), study.config); break;
+    case StudyKind::kFrequency: e = FrequencyEstimate(ReadFrequencySpec(study), study.config, jobs); break;
     case StudyKind::kFit: {
       const FitSpec spec = ReadFitSpec(study);
       // Each iteration: one residual and one Jacobian (dual numbers: ~ one more

@@ -6,6 +6,7 @@
 
 #include "base/number_text.h"
 #include "results/report_table.h"
+#include "results/run_warnings.h"
 #include "results/summary_json.h"
 
 namespace afcis {
@@ -224,7 +225,7 @@ std::string FrequencyReportMarkdown(const json& summary) {
   const json& f = summary["frequencies"];
   std::ostringstream md;
   md << "# " << study.value("name", "") << ": frequency response\n\n";
-  md << DescriptionMarkdown(summary);
+  md << DescriptionMarkdown(summary) << WarningsMarkdown(summary.value("warnings", json::array()));
   md << "Method `" << summary.value("method", "") << "`: " << f.value("count", 0L)
      << " log-spaced frequencies from " << FormatNumber(JsonNumber(f, "low_hz")) << " to "
      << FormatNumber(JsonNumber(f, "high_hz")) << " Hz. ";
@@ -239,9 +240,11 @@ std::string FrequencyReportMarkdown(const json& summary) {
   for (const json& v : variants)
     for (const char* method : {"linear", "sine"}) {
       if (!v["peaks"].contains(method)) continue;
+      // An unstable loop has no steady state: its linear gains are no result.
+      const bool unstable = !v.value("stable", true) && std::string(method) == "linear";
       std::vector<std::string> cells{v.value("name", ""), method};
       for (ResponseOutput o : kResponseOutputList)
-        cells.push_back(PeakText(v["peaks"][method][std::string(ResponseOutputName(o))]));
+        cells.push_back(unstable ? "**unstable**" : PeakText(v["peaks"][method][std::string(ResponseOutputName(o))]));
       peaks.Row(cells);
     }
   md << peaks.Render() << "\n## Closed-loop modes\n\nEigenvalues lambda of the linearised sampled-data loop, "
@@ -274,11 +277,13 @@ std::string FrequencyReportMarkdown(const json& summary) {
   for (const json& v : variants) {
     const json& r = v["iso8608_rms"];
     std::vector<std::string> cells{v.value("name", "") + (r.value("simulation_diverged", false) ? " (diverged)" : "")};
+    const bool stable = v.value("stable", true);
     for (ResponseOutput o : kResponseOutputList) {
       const std::string name(ResponseOutputName(o));
       const double predicted = JsonNumber(r["predicted"], name.c_str());
       const double simulated = JsonNumber(r["simulated"], name.c_str());
-      cells.push_back(Sig(predicted, 4) + " / " + Sig(simulated, 4) + " (" + Sig(simulated / predicted, 3) + ")");
+      cells.push_back(stable ? Sig(predicted, 4) + " / " + Sig(simulated, 4) + " (" + Sig(simulated / predicted, 3) + ")"
+                             : "**unstable** / " + Sig(simulated, 4));
     }
     rms.Row(cells);
   }

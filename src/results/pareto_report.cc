@@ -13,9 +13,18 @@
 namespace afcis {
 namespace {
 
-// The objectives' own warnings (a normalised term taken raw) as run warnings.
+// Diverged evaluations (as the tune kind warns), an empty front, a passive
+// baseline that is no number, and the objectives' own warnings (a normalised
+// term taken raw) as run warnings.
 std::vector<RunWarning> ParetoWarnings(const ParetoReportInputs& in) {
-  std::vector<RunWarning> w;
+  long diverged = 0;
+  for (const ParetoRecord& r : in.records) diverged += r.evaluation.value.diverged;
+  std::vector<RunWarning> w = DivergedWarnings(diverged, static_cast<long>(in.records.size()), "evaluations");
+  if (in.front.empty() && !in.records.empty())
+    w.push_back({"empty_front", "no evaluation is feasible: the front is empty and the hypervolume 0 means nothing"});
+  if (std::any_of(in.passive.begin(), in.passive.end(), [](double v) { return !std::isfinite(v); }))
+    w.push_back({"passive_diverged", "the passive car's objectives are not finite (its simulation diverged?): "
+                                     "normalised objectives and the default reference point are not meaningful"});
   for (const std::string& text : in.warnings) w.push_back({"objective_term", text});
   return w;
 }

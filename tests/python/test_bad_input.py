@@ -177,3 +177,39 @@ def test_the_catalogue_is_the_cli_tests_catalogue():
     body = text[text.index("std::vector<BadInput> Catalogue()"):text.index("std::string RunCommand")]
     cxx_names = re.findall(r'^\s+\{"([^"]+)",', body, flags=re.M)
     assert cxx_names == [c[0] for c in CATALOGUE]
+
+
+# Hostile Python values (the third review): each raises a Python exception, none
+# crashes the interpreter. Run in a child interpreter, so that a crash is a
+# failed case with its name, not the end of the test session.
+HOSTILE_PYTHON = {
+    "self-containing list as an override":
+        "l = []\nl.append(l)\nafcis.load_study(HEAD, {'controller.kp': l})",
+    "list nested 100000 deep as an override":
+        "v = 1.0\nfor _ in range(100000): v = [v]\nafcis.load_study(HEAD, {'controller.kp': v})",
+    "Study.__new__ name": "afcis.Study.__new__(afcis.Study).name",
+    "simulate of Study.__new__": "afcis.simulate(afcis.Study.__new__(afcis.Study))",
+    "Objective.__new__ call": "afcis.Objective.__new__(afcis.Objective)([1.0])",
+    "Result.__new__ rows": "afcis.Result.__new__(afcis.Result).rows",
+    "NUL in a study path": "afcis.load_study(STUDY + '\\0/etc/passwd')",
+    "seed beyond 2^53": "afcis.run(afcis.load_study(HEAD), out=OUT, results=OUT + '_r', seed=2**60)",
+    "hex text as a number": "afcis.simulate_many(afcis.load_study(HEAD), {'controller.kp': ['0x10']})",
+    "masked array": ("import numpy\nafcis.simulate_many(afcis.load_study(HEAD), "
+                     "{'controller.kp': numpy.ma.masked_array([1e4, 2e4], mask=[False, True])})"),
+    "complex values": "afcis.simulate_many(afcis.load_study(HEAD), {'controller.kp': [1e4 + 5e3j, 2e4]})",
+}
+
+
+@pytest.mark.parametrize("name", list(HOSTILE_PYTHON), ids=list(HOSTILE_PYTHON))
+def test_hostile_python_values_raise_and_crash_nothing(tmp_path, name):
+    import subprocess
+    import sys
+    (tmp_path / "study.toml").write_text(HEAD)
+    script = ("import afcis, sys\nHEAD = " + repr(HEAD) + "\nSTUDY = " + repr(str(tmp_path / "study.toml")) +
+              "\nOUT = " + repr(str(tmp_path / "out")) + "\ntry:\n" +
+              "".join("    " + line + "\n" for line in HOSTILE_PYTHON[name].splitlines()) +
+              "except (TypeError, ValueError) as e:\n    print(type(e).__name__, e)\n    sys.exit(0)\n"
+              "print('no exception')\nsys.exit(3)\n")
+    proc = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, f"{name}: exit {proc.returncode}: {proc.stdout} {proc.stderr}"
+    assert not (tmp_path / "out" / "summary.json").exists()
