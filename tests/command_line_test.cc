@@ -133,13 +133,17 @@ TEST_F(CommandLine, AFrequencyStudyIsEstimatedByItsSineRecords) {
   // 1 s settle + whole periods of at least 2 s: at 1 Hz 2 periods = 2000
   // samples, at 2 Hz 4 periods = 2000, so 2 x 3000 samples x 2 substeps; the
   // ISO 8608 check (1 s settle + the 1 s duration) 2000 x 2 more: 16000 steps
-  // per variant, for "a" and the passive car the run adds.
+  // per variant, for "a" and the passive car the run adds. Memory: 1 KiB of
+  // results per variant and frequency, and each frequency running (one with
+  // --jobs 1) holds a DFT basis of its record per variant, 2000 x 16 B:
+  // 4096 + 64000 B = 66.5 KiB.
   const fs::path study = Write("f.toml", "[study]\nname = \"f\"\nkind = \"frequency\"\n" + kShort +
                                              "[frequency]\nmethod = \"sine\"\nlow = 1.0\nhigh = 2.0\ncount = 2\n"
                                              "settle = 1.0\n[[variants]]\nname = \"a\"\n");
-  const auto r = Afcis("validate " + study.string());
+  const auto r = Afcis("validate " + study.string() + " --jobs 1");
   ASSERT_EQ(r.status, 0) << r.output;
-  EXPECT_NE(r.output.find("# estimate: at most 6 simulations of different lengths, 32000 integrator steps, about 4 KiB"),
+  EXPECT_NE(r.output.find("# estimate: at most 6 simulations of different lengths, 32000 integrator steps, about "
+                          "66.5 KiB"),
             std::string::npos)
       << r.output;
 }

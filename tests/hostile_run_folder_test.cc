@@ -193,6 +193,14 @@ TEST_F(HostileRunFolder, AResumeWritesOnlyInItsOwnRunFolder) {
   const cli_test::CliRun outside = Afcis(run + " --resume");
   EXPECT_EQ(outside.status, 2) << outside.output;
   EXPECT_NE(outside.output.find("sweep point 999999"), std::string::npos) << outside.output;
+  // A link planted in the run folder (a resumed run writes into its subfolders): refused.
+  ASSERT_EQ(sql("DELETE FROM evaluations WHERE idx = 999999").status, 0);
+  fs::create_directories(dir_ / "victim_dir");
+  fs::create_directory_symlink(dir_ / "victim_dir", dir_ / "sweep_run" / "tuned");
+  const cli_test::CliRun linked = Afcis(run + " --resume");
+  EXPECT_EQ(linked.status, 2) << linked.output;
+  EXPECT_NE(linked.output.find("is a link"), std::string::npos) << linked.output;
+  EXPECT_TRUE(fs::is_empty(dir_ / "victim_dir"));
 }
 
 }  // namespace

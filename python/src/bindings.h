@@ -15,4 +15,10 @@ void RegisterSimulateMany(pybind11::module_& m);
 void RegisterObjective(pybind11::module_& m);
 void RegisterRun(pybind11::module_& m);
 
+// pybind11 gives an instance that __new__ made without __init__ a C++ object
+// of uninitialised memory (allocated on first use: a crash or garbage). For a
+// class only afcis makes (no __init__), `cls.__new__` raises TypeError instead,
+// saying how to get one; afcis's own objects are made in C++, not by __new__.
+void RefuseNew(pybind11::handle cls, const char* how_to_get_one);
+
 }  // namespace afcis::python

@@ -1,11 +1,20 @@
 #include <pybind11/pybind11.h>
 
 #include <cstring>
+#include <string>
 
 #include "bindings.h"
 #include "study/study_error.h"
 
 namespace py = pybind11;
+
+void afcis::python::RefuseNew(py::handle cls, const char* how_to_get_one) {
+  const std::string message = py::str(cls.attr("__name__")).cast<std::string>() +
+                              " cannot be made directly (its __new__ would give an empty object): " + how_to_get_one;
+  cls.attr("__new__") = py::cpp_function([message](const py::args&, const py::kwargs&) -> py::object {
+    throw py::type_error(message);
+  });
+}
 
 // The StudyError subclass of ValueError first: every binding may raise it. Its
 // message is the one `afcis` prints after "afcis: error: " before exit 2, bytes

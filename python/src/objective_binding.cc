@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -44,10 +45,13 @@ class PyObjective {
     tune_ = std::make_unique<TuneProblem>(*study_, std::nullopt, 1);
   }
 
-  const std::vector<SearchVariable>& variables() const { return tune_->spec.variables; }
-  bool unit() const { return unit_; }
-  const TuneProblem& tune() const { return *tune_; }
+  ~PyObjective() { constructed_ = 0; }
+
+  const std::vector<SearchVariable>& variables() const { return Checked().tune_->spec.variables; }
+  bool unit() const { return Checked().unit_; }
+  const TuneProblem& tune() const { return *Checked().tune_; }
   long evaluations() const {
+    Checked();
     std::lock_guard lock(mutex_);
     return evaluations_;
   }
@@ -82,6 +86,7 @@ class PyObjective {
   }
 
   double Merit(const ProblemValue& v) const {
+    Checked();
     double violation = 0;
     for (double g : v.constraints) violation += std::max(0.0, g);
     return v.objective + tune_->spec.search.penalty_weight * violation;
@@ -92,6 +97,18 @@ class PyObjective {
   }
 
  private:
+  // pybind11 gives an instance that __new__ made without __init__ a C++ object
+  // of uninitialised memory (allocated on first use): every member reached from
+  // Python checks this mark first, which only the constructor sets (and the
+  // destructor clears, so that reused memory does not pass).
+  static constexpr std::uint64_t kConstructed = 0x6166636973'4f626aULL;
+  const PyObjective& Checked() const {
+    if (constructed_ != kConstructed)
+      throw py::type_error("afcis.Objective was made by __new__ without __init__: use afcis.objective(study)");
+    return *this;
+  }
+
+  std::uint64_t constructed_ = kConstructed;
   std::shared_ptr<const Study> study_;
   bool unit_;
   std::unique_ptr<TuneProblem> tune_;

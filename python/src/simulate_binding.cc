@@ -112,6 +112,7 @@ void RegisterSimulate(py::module_& m) {
         return "<afcis.Result " + r.study + ": " + std::to_string(r.run.trace.size()) + " rows" +
                (r.run.outcome.diverged ? ", diverged>" : ">");
       });
+  RefuseNew(m.attr("Result"), "use afcis.simulate(study)");
   m.def("simulate", &SimulateStudy, py::arg("study"), py::kw_only(), py::arg("noise") = 0.0,
         py::arg("noise_seed") = 1,
         "One simulation, as `afcis simulate` (GIL released). noise: Gaussian noise on the trace,\n"

@@ -156,6 +156,7 @@ void RegisterStudy(py::module_& m) {
         return "<afcis.Study " + s.study().meta.name + " (" + StudyKindName(s.study().meta.kind) + ") from " +
                s.study().source.string() + ">";
       });
+  RefuseNew(m.attr("Study"), "use afcis.load_study(path_or_toml_text)");
   m.def("load_study", &LoadStudyFrom, py::arg("path_or_toml_text"), py::arg("overrides") = py::none(),
         "Reads a study file (an os.PathLike, or a str without newline or '=') or TOML text, with\n"
         "overrides as `afcis --set`: {\"controller.kp\": 25000} or [\"controller.kp=25000\"] (a str\n"

@@ -161,6 +161,7 @@ RunSummary RunStudy(const Study& study, const RunOptions& options,
       throw StudyError("--resume: run " + previous->run_id + " of " + catalog_file.string() + " names the folder " +
                        dir.string() + ", which holds no study.toml of a run (the folder was removed, or the "
                        "catalogue row edited): not resumed");
+    RefuseLinks(dir);
   } else {
     // Unique in the catalogue and, without --out, as a directory name: the
     // folder is made here (mkdir: of two runs in the same second, one gets

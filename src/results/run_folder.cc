@@ -142,4 +142,13 @@ void TakeRunLock(const fs::path& dir) {
 
 void ReleaseRunLock(const fs::path& dir) { ::unlink((dir / "run.lock").c_str()); }
 
+void RefuseLinks(const fs::path& dir) {
+  std::error_code ec;
+  for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::recursive_directory_iterator();
+       it.increment(ec))
+    if (it->is_symlink(ec))
+      throw StudyError("--resume: " + it->path().string() + " is a link: a run folder afcis wrote holds none, "
+                       "and the run would write through it (outside its folder): not resumed");
+}
+
 }  // namespace afcis

@@ -27,6 +27,10 @@ void ClaimRunFolder(const std::filesystem::path& dir, const std::string& study_n
 // removes nothing of the winner's); throws StudyError when it cannot.
 void EmptyRunFolder(const std::filesystem::path& dir);
 
+// Throws StudyError if anything in `dir` (at any depth) is a symbolic link:
+// a resumed run writes into its folder's subfolders, and would write through one.
+void RefuseLinks(const std::filesystem::path& dir);
+
 enum class LockState { kNone, kAlive, kDead, kOtherHost };
 
 // The state of dir/run.lock as seen from this host.

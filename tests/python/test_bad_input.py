@@ -26,7 +26,8 @@ SCENARIO = '[[objective.scenarios]]\nname = "rough"\n"road.type" = "step"\n'
 
 # Cases about options of the command line that the Python API does not have
 # (--seed, --max-memory): the C++ test covers them; listed so the lists match.
-CLI_ONLY = {"seed negative", "seed beyond 64 bits", "sweep too large for memory"}
+CLI_ONLY = {"seed negative", "seed beyond 64 bits", "sweep too large for memory", "max-memory in hex",
+            "max-memory beyond 64 bits", "sine dwell too large for memory"}
 
 
 def trace_row(time, cell):
@@ -134,6 +135,9 @@ CATALOGUE = [
     ("sweep over scenarios", SWEEP + KP_1_5.replace("tune", "sweep") + "[objective]\n" + SCENARIO, {}, [], None),
     ("scenario with an unknown key", TUNE + KP_1_5 + '[[objective.scenarios]]\nname = "x"\n"road.heigth" = 0.1\n', {}, [], None),
     ("sweep too large for memory", HEAD, {}, [], None),
+    ("max-memory in hex", HEAD, {}, [], None),
+    ("max-memory beyond 64 bits", HEAD, {}, [], None),
+    ("sine dwell too large for memory", HEAD, {}, [], None),
     ("NUL in a key", HEAD + '[controller]\n"k\\u0000p" = 1.0\n', {}, [], None),
     ("NUL in a path", HEAD + '[road]\ntype = "csv"\npath = "road.csv\\u0000/etc/shadow"\n', {"road.csv": "time_s,road_m\n0,0\n1,0\n"}, [], None),
     ("escape sequence in the description", '[study]\nname = "hostile"\ndescription = "\\u001b[31mred"\n', {}, [], None),
