@@ -87,19 +87,19 @@ TEST_F(HostileRunFolder, AFifoInPlaceOfAFileHangsNothing) {
   const fs::path fifo_run = dir_ / "fifo_run";
   fs::remove(fifo_run / "summary.json");
   ASSERT_EQ(::mkfifo((fifo_run / "summary.json").c_str(), 0644), 0);
-  const cli_test::CliRun diff = cli_test::RunShell("timeout 20 " + cli_test::AfcisBinary() + " diff " +
+  const cli_test::CliRun diff = cli_test::RunShell("timeout -k 5 20 " + cli_test::AfcisBinary() + " diff " +
                                                    run.string() + " " + fifo_run.string());
   EXPECT_EQ(diff.status, 2) << diff.output;
   EXPECT_NE(diff.output.find("not a finished run folder"), std::string::npos) << diff.output;
-  const cli_test::CliRun report = cli_test::RunShell("timeout 20 " + cli_test::AfcisBinary() + " report " +
+  const cli_test::CliRun report = cli_test::RunShell("timeout -k 5 20 " + cli_test::AfcisBinary() + " report " +
                                                      fifo_run.string());
   EXPECT_EQ(report.status, 2) << report.output;
   // A FIFO run.lock: list reads past it, and a new run into the folder replaces it.
   ASSERT_EQ(::mkfifo((run / "run.lock").c_str(), 0644), 0);
-  const cli_test::CliRun list = cli_test::RunShell("timeout 20 " + cli_test::AfcisBinary() + " list --results " +
+  const cli_test::CliRun list = cli_test::RunShell("timeout -k 5 20 " + cli_test::AfcisBinary() + " list --results " +
                                                    (dir_ / "r").string());
   EXPECT_EQ(list.status, 0) << list.output;
-  const cli_test::CliRun again = cli_test::RunShell("timeout 60 " + cli_test::AfcisBinary() + " run " +
+  const cli_test::CliRun again = cli_test::RunShell("timeout -k 5 60 " + cli_test::AfcisBinary() + " run " +
                                                     (dir_ / "s.toml").string() + " --quiet --out " + run.string() +
                                                     " --results " + (dir_ / "r").string());
   EXPECT_EQ(again.status, 0) << again.output;
