@@ -93,14 +93,15 @@ void AddMemoryOption(CLI::App* cmd, Options& o) {
       ->transform(CLI::Validator(
           [](std::string& text) -> std::string {
             const std::size_t first = text.find_first_not_of(" \t");
-            const std::string bad = "must be a size above 0, e.g. 16GiB";
+            const std::string bad = "must be a size above 0, e.g. 16GiB (a whole number and a unit)";
             if (first == std::string::npos || text[first] == '-' || text[first] == '+') return bad;
-            // A decimal number and a unit: no hex ("0x10" is not 16 B), nothing beyond 2^64 - 1 bytes
+            // A decimal integer and a unit: no hex ("0x10" is not 16 B), nothing beyond 2^64 - 1 bytes
             // (CLI11 would saturate it).
-            const std::size_t number_end = text.find_first_not_of("0123456789.", first);
+            const std::size_t number_end = text.find_first_not_of("0123456789", first);
             const std::string number = text.substr(first, number_end - first);
-            std::string unit = "1" + (number_end == std::string::npos ? std::string() : text.substr(number_end));
-            if (number.empty() || number.front() == '.' || number.find('.') != number.rfind('.') ||
+            const std::string suffix = number_end == std::string::npos ? std::string() : text.substr(number_end);
+            std::string unit = "1" + suffix;
+            if (number.empty() || suffix.find_first_not_of(" kKmMgGtTpPeEiIbB") != std::string::npos ||
                 !CLI::AsSizeValue(false)(unit).empty())
               return bad;
             if (std::stold(number) * std::stold(unit) >= 18446744073709551616.0L)
