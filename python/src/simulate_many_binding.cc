@@ -22,12 +22,13 @@
 #include "base/number_text.h"
 #include "base/parallel_for.h"
 #include "bindings.h"
+#include "engine/study_point.h"
 #include "interruptible.h"
 #include "py_study.h"
 #include "study/study_error.h"
 #include "study/study_keys.h"
-#include "study/sweep_spec.h"
-#include "study/tune_spec.h"
+#include "engine/sweep_spec.h"
+#include "engine/tune_spec.h"
 
 namespace afcis::python {
 
@@ -154,8 +155,10 @@ Points ReadPoints(const Study& study, const py::dict& points) {
                                 PointParametersJson(p.spec.variables, p.u[i]);
     SimulationConfig config;
     try {
-      config = PointConfig(study.config, p.spec.variables, p.u[i]);
+      config = ConfigAtPoint(study, SweepPoint(p.spec.variables, p.u[i], study.config.road.type));
     } catch (const StudyError& e) {
+      throw StudyError(subject + ": " + e.what());
+    } catch (const DesignError& e) {
       throw StudyError(subject + ": " + e.what());
     }
     if (auto conflict = FindKeyConflict(config, study.psd))

@@ -12,7 +12,7 @@
 #include "results/frequency_report.h"
 #include "results/progress.h"
 #include "results/run_warnings.h"
-#include "study/frequency_spec.h"
+#include "engine/frequency_spec.h"
 
 namespace afcis {
 namespace {

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "results/gnuplot.h"
-#include "study/fit_spec.h"
+#include "engine/fit_spec.h"
 #include "tuners/hydraulic_fit.h"
 
 namespace afcis {

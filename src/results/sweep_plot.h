@@ -15,7 +15,7 @@
 
 #include "results/catalog.h"
 #include "results/gnuplot.h"
-#include "study/sweep_spec.h"
+#include "engine/sweep_spec.h"
 
 namespace afcis {
 
