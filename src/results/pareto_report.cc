@@ -87,10 +87,19 @@ std::vector<RunWarning> PassiveWarnings(const ParetoReportInputs& in) {
                "choice"}};
 }
 
-// The run's warnings: the objectives' own (a normalised term taken raw), front
-// points at a variable's bound, the hypervolume's reference, the passive car.
+// The run's warnings: diverged evaluations (as the tune kind warns), an empty
+// front, a passive baseline that is no number, the objectives' own (a
+// normalised term taken raw), front points at a variable's bound, the
+// hypervolume's reference, a knee the passive car dominates.
 std::vector<RunWarning> ParetoWarnings(const ParetoReportInputs& in) {
-  std::vector<RunWarning> w;
+  long diverged = 0;
+  for (const ParetoRecord& r : in.records) diverged += r.evaluation.value.diverged;
+  std::vector<RunWarning> w = DivergedWarnings(diverged, static_cast<long>(in.records.size()), "evaluations");
+  if (in.front.empty() && !in.records.empty())
+    w.push_back({"empty_front", "no evaluation is feasible: the front is empty and the hypervolume 0 means nothing"});
+  if (std::any_of(in.passive.begin(), in.passive.end(), [](double v) { return !std::isfinite(v); }))
+    w.push_back({"passive_diverged", "the passive car's objectives are not finite (its simulation diverged?): "
+                                     "normalised objectives and the default reference point are not meaningful"});
   for (const std::string& text : in.warnings) w.push_back({"objective_term", text});
   std::vector<std::vector<double>> front_x;
   for (std::size_t r : in.front) front_x.push_back(At(in, r).x);
