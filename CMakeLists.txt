@@ -163,7 +163,8 @@ if(AFCIS_BUILD_TESTS)
   target_link_libraries(afcis_shaper_probe PRIVATE GTest::gtest_main)
   add_executable(afcis_kernel_probe EXCLUDE_FROM_ALL ${AFCIS_KERNEL_SOURCES}
                  tests/afc_controller_test.cc tests/shaped_reference_test.cc tests/simulator_test.cc
-                 tests/quarter_car_test.cc tests/road_test.cc tests/csv_road_test.cc)
+                 tests/quarter_car_test.cc tests/road_test.cc tests/csv_road_test.cc
+                 tests/mass_estimator_test.cc)
   target_link_libraries(afcis_kernel_probe PRIVATE afcis_base Eigen3::Eigen
     SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
     SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared GTest::gtest_main)

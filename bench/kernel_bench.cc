@@ -9,6 +9,8 @@
 //   Simulate/*             one simulation: the public streaming path
 //                          (SimulateMetrics), the kernel with metrics whose tables
 //                          are reused, the kernel alone, a stored trace, CVODE, Jet
+//   KernelEstimator/*      the kernel alone with M' fixed, RLS and the perceptron
+//   BatchKernelEstimator/* the same, 8 lanes per SimulateBatch
 //   Batch*                 B lanes in one SimulateBatch (sims = B)
 //   NloptEvaluation        one evaluation of the tune_afcis problem inside Search
 //   Sweep1000              1000 points, ParallelFor over --jobs threads (real time)
@@ -141,6 +143,53 @@ void BM_SimulateKernelOnly(benchmark::State& state) {
   SetSimulationCounters(state, config, 1);
 }
 BENCHMARK(BM_SimulateKernelOnly)->Unit(benchmark::kMicrosecond);
+
+// The kernel alone with each mass estimator (estimator: 0 fixed, 1 rls, 2 nn;
+// docs/model.md section 2.1) on the default study with a car 50 kg heavier than
+// the design (so that the estimators have a mass to follow). The observer keeps
+// one sum and reads M', so that the estimate cannot be optimised away.
+SimulationConfig EstimatorConfig(int estimator) {
+  SimulationConfig config;
+  config.controller.estimator.type = static_cast<MassEstimatorType>(estimator);
+  MatchControllerModel(config);
+  config.vehicle.sprung_mass = 340.0;
+  return config;
+}
+
+void BM_KernelEstimator(benchmark::State& state) {
+  const SimulationConfig config = EstimatorConfig(static_cast<int>(state.range(0)));
+  const Road road = MakeRoad(config.road);
+  const ImpulseSequence shaper = DesignShaper(config.shaper);
+  for (auto _ : state) {
+    double sum = 0;
+    Simulate(config, road, shaper, [&](const TraceRow<double>& row) {
+      sum += row.body_acc_mps2 + row.mass_estimate_kg;
+    });
+    benchmark::DoNotOptimize(sum);
+  }
+  SetSimulationCounters(state, config, 1);
+}
+BENCHMARK(BM_KernelEstimator)->ArgName("estimator")->DenseRange(0, 2)->Unit(benchmark::kMicrosecond);
+
+// The same, 8 lanes per SimulateBatch (every lane the same estimator).
+void BM_BatchKernelEstimator(benchmark::State& state) {
+  const std::vector<SimulationConfig> lanes(kBatchLanes8,
+                                            EstimatorConfig(static_cast<int>(state.range(0))));
+  const Road road = MakeRoad(lanes[0].road);
+  const std::vector<ImpulseSequence> shapers(kBatchLanes8, DesignShaper(lanes[0].shaper));
+  for (auto _ : state) {
+    double sum = 0;
+    SimulateBatch<kBatchLanes8>(lanes, road, shapers, [&](int, const TraceRow<double>& row) {
+      sum += row.body_acc_mps2 + row.mass_estimate_kg;
+    });
+    benchmark::DoNotOptimize(sum);
+  }
+  SetSimulationCounters(state, lanes[0], kBatchLanes8);
+}
+BENCHMARK(BM_BatchKernelEstimator)
+    ->ArgName("estimator")
+    ->DenseRange(0, 2)
+    ->Unit(benchmark::kMicrosecond);
 
 // Lanes of a sweep: the default study with kp and M' spread over lane index.
 std::vector<SimulationConfig> SweepLanes(int count) {

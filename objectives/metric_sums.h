@@ -4,7 +4,8 @@
 // and the streaming form (streaming_metrics.h) so that both compute them alike:
 //   rms = sqrt(sum x^2 / n),  vdv = (sum aw^4 dt)^(1/4),
 //   defl_violation = sum max(0, |d| - limit) / n,  fractions = count / n,
-//   max_tyre_load_ratio = kt max |zu - zr| / ((ms + mu) g).
+//   max_tyre_load_ratio = kt max |zu - zr| / ((ms + mu) g),
+//   final_mass_estimate = M' of the last row.
 // Add is inline: it runs once per row inside the simulation loop.
 #pragma once
 
@@ -20,6 +21,7 @@ struct MetricSums {
   double sum_acc2 = 0, sum_aw2 = 0, sum_aw4 = 0, sum_excess = 0, sum_tyre2 = 0, sum_i2 = 0;
   double peak_acc = 0, max_defl = 0, max_tyre = 0, max_error = 0, peak_force = 0;
   long violations = 0, contact_lost = 0;
+  double last_mass_estimate = 0;
 
   // aw: the row's Wk-filtered body acceleration.
   void Add(const TraceRow<double>& row, double aw, const MetricContext& ctx) {
@@ -38,6 +40,7 @@ struct MetricSums {
     max_error = std::max(max_error, std::abs(row.body_disp_m - ctx.final_reference));
     sum_i2 += row.current_a * row.current_a;
     peak_force = std::max(peak_force, std::abs(row.force_n));
+    last_mass_estimate = row.mass_estimate_kg;
   }
 
   // The one-pass metrics over `rows` rows (> 0); settling_time and mode_psd_db untouched.
@@ -55,6 +58,7 @@ struct MetricSums {
     m.contact_loss_time = contact_lost / n;
     m.rms_current = std::sqrt(sum_i2 / n);
     m.peak_force = peak_force;
+    m.final_mass_estimate = last_mass_estimate;
   }
 };
 

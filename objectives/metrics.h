@@ -44,6 +44,7 @@ struct Metrics {
   double rms_current = 0;          // A
   double peak_force = 0;           // N
   double mode_psd_db = 0;          // dB re 1 unit^2/Hz
+  double final_mass_estimate = 0;  // kg: M' at the last sample
 };
 
 struct MetricInfo {
@@ -52,7 +53,7 @@ struct MetricInfo {
   double Metrics::*member;
 };
 
-inline constexpr std::array<MetricInfo, 14> kMetricTable{{
+inline constexpr std::array<MetricInfo, 15> kMetricTable{{
     {"rms_body_acc", "m/s^2", &Metrics::rms_body_acc},
     {"peak_body_acc", "m/s^2", &Metrics::peak_body_acc},
     {"iso2631_wk_rms", "m/s^2", &Metrics::iso2631_wk_rms},
@@ -67,6 +68,7 @@ inline constexpr std::array<MetricInfo, 14> kMetricTable{{
     {"rms_current", "A", &Metrics::rms_current},
     {"peak_force", "N", &Metrics::peak_force},
     {"mode_psd_db", "dB", &Metrics::mode_psd_db},
+    {"final_mass_estimate", "kg", &Metrics::final_mass_estimate},
 }};
 
 std::optional<MetricInfo> FindMetric(std::string_view name);

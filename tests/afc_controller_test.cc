@@ -21,16 +21,16 @@ ControllerParams Pd() {
 TEST(AfcController, PdLawOnPositionAndVelocityErrors) {
   AfcController<double> c(Pd(), 0.05);
   // e = 1 mm: F = 20 N, i = 3e-5 * 20 = 6e-4 A.
-  EXPECT_NEAR(c.Command(1e-3, 0.0, {0, 0, 0, 0}), 6e-4, 1e-15);
+  EXPECT_NEAR(c.Command(1e-3, 0.0, {0, 0, 0, 0, 0, 0}), 6e-4, 1e-15);
   // de = dr - vs = 0.01 m/s: F = 10 N, i = 3e-4 A; the sign of dr counts.
-  EXPECT_NEAR(c.Command(0.0, 0.01, {0, 0, 0, 0}), 3e-4, 1e-15);
-  EXPECT_NEAR(c.Command(0.0, -0.01, {0, 0, 0, 0}), -3e-4, 1e-15);
-  EXPECT_NEAR(c.Command(0.0, 0.01, {0, 0.01, 0, 0}), 0.0, 1e-15);  // de = 0
+  EXPECT_NEAR(c.Command(0.0, 0.01, {0, 0, 0, 0, 0, 0}), 3e-4, 1e-15);
+  EXPECT_NEAR(c.Command(0.0, -0.01, {0, 0, 0, 0, 0, 0}), -3e-4, 1e-15);
+  EXPECT_NEAR(c.Command(0.0, 0.01, {0, 0.01, 0, 0, 0, 0}), 0.0, 1e-15);  // de = 0
   // The inner loop subtracts the measured force: F_cmd - fa = 20 - 50 N.
-  EXPECT_NEAR(c.Command(1e-3, 0.0, {0, 0, 0, 50.0}), 3e-5 * -30.0, 1e-15);
+  EXPECT_NEAR(c.Command(1e-3, 0.0, {0, 0, 0, 50.0, 0, 0}), 3e-5 * -30.0, 1e-15);
   // Clamped at the current limit: e = 1 m asks 0.6 A.
-  EXPECT_EQ(c.Command(1.0, 0.0, {0, 0, 0, 0}), 0.05);
-  EXPECT_EQ(c.Command(-1.0, 0.0, {0, 0, 0, 0}), -0.05);
+  EXPECT_EQ(c.Command(1.0, 0.0, {0, 0, 0, 0, 0, 0}), 0.05);
+  EXPECT_EQ(c.Command(-1.0, 0.0, {0, 0, 0, 0, 0, 0}), -0.05);
 }
 
 TEST(AfcController, AfcAddsTheEstimatedDisturbance) {
@@ -39,9 +39,9 @@ TEST(AfcController, AfcAddsTheEstimatedDisturbance) {
   p.mass_estimate = 290.0;
   AfcController<double> c(p, 0.05);
   // Q' = fa - M' as = 50 - 290 * 0.1 = 21 N; F_cmd - fa = 0 + 21 - 50 = -29 N.
-  EXPECT_NEAR(c.Command(0.0, 0.0, {0, 0, 0.1, 50.0}), 3e-5 * -29.0, 1e-15);
+  EXPECT_NEAR(c.Command(0.0, 0.0, {0, 0, 0.1, 50.0, 0, 0}), 3e-5 * -29.0, 1e-15);
   p.type = ControllerType::kPassive;
-  EXPECT_EQ(AfcController<double>(p, 0.05).Command(1.0, 1.0, {0, 0, 1, 1}), 0.0);
+  EXPECT_EQ(AfcController<double>(p, 0.05).Command(1.0, 1.0, {0, 0, 1, 1, 0, 0}), 0.0);
 }
 
 // A first-order lag dy/dt = (u - y)/tau sampled at h with u held is
@@ -52,11 +52,11 @@ TEST(AfcController, SensorLowPassFollowsAStepAsAFirstOrderLag) {
   p.kd = 0.0;
   p.sensor.filter_time_constant = 0.01;  // s, 10 samples at 1000 Hz
   AfcController<double> c(p, 0.05);
-  EXPECT_EQ(c.Command(0.0, 0.0, {0, 0, 0, 0}), 0.0);  // starts at the first measurement
+  EXPECT_EQ(c.Command(0.0, 0.0, {0, 0, 0, 0, 0, 0}), 0.0);  // starts at the first measurement
   const double zs = 1e-3, gain = 3e-5 * 20000.0 * zs;  // A per unit of y
   for (int k = 1; k <= 30; ++k) {
     const double y = 1.0 - std::exp(-k * 1e-3 / 0.01);
-    EXPECT_NEAR(c.Command(0.0, 0.0, {zs, 0, 0, 0}), -gain * y, 1e-12 * gain) << "sample " << k;
+    EXPECT_NEAR(c.Command(0.0, 0.0, {zs, 0, 0, 0, 0, 0}), -gain * y, 1e-12 * gain) << "sample " << k;
   }
 }
 
@@ -73,7 +73,7 @@ TEST(AfcController, AccelerationNoiseHasTheConfiguredDeviation) {
   double sum = 0, sum2 = 0;
   const int n = 20000;
   for (int k = 0; k < n; ++k) {
-    const double i = c.Command(0.0, 0.0, {0, 0, 0, 0});
+    const double i = c.Command(0.0, 0.0, {0, 0, 0, 0, 0, 0});
     sum += i;
     sum2 += i * i;
   }

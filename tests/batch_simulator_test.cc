@@ -137,6 +137,40 @@ TEST(BatchSimulator, LiftOffOnAHighBumpEqualsTheScalarKernel) {
   ExpectLanesMatchScalar<kBatchLanes4>(lanes);
 }
 
+// Lanes with each online mass estimator and its settings, beside fixed and pd
+// lanes, on a car 70 kg heavier than the design, unilateral on a 10 cm bump on
+// one lane: the M' trace and every other column bit for bit the scalar kernel's.
+TEST(BatchSimulator, MassEstimatorLanesEqualTheScalarKernelBitForBit) {
+  SimulationConfig base;
+  MatchControllerModel(base);
+  base.vehicle.sprung_mass = 360;
+  std::vector<SimulationConfig> lanes(8, base);
+  lanes[1].controller.estimator.type = MassEstimatorType::kRls;
+  lanes[2].controller.estimator.type = MassEstimatorType::kRls;
+  lanes[2].controller.estimator.forgetting = 0.98;
+  lanes[2].controller.estimator.p0 = 20.0;
+  lanes[2].shaper.primary.type = ShaperType::kZvdd;
+  lanes[3].controller.estimator.type = MassEstimatorType::kNn;
+  lanes[4].controller.estimator.type = MassEstimatorType::kNn;
+  lanes[4].controller.estimator.hidden = kMaxHidden;
+  lanes[4].controller.estimator.rate = 2.0;
+  lanes[5].controller.type = ControllerType::kPd;
+  lanes[6].controller.estimator.type = MassEstimatorType::kRls;
+  lanes[6].vehicle.tyre_contact = TyreContact::kUnilateral;
+  lanes[7].controller.estimator.type = MassEstimatorType::kNn;
+  lanes[7].controller.mass_estimate = 200.0;
+  lanes[7].controller.estimator.hidden = 1;
+  ExpectLanesMatchScalar<kBatchLanes8>(lanes);
+  // The estimates move (the test is not about constants).
+  const Road road = MakeRoad(base.road);
+  for (int l : {1, 3, 7})
+    EXPECT_NE(ScalarRun(lanes[l], road).trace.back().mass_estimate_kg,
+              lanes[l].controller.mass_estimate)
+        << "lane " << l;
+  std::vector<SimulationConfig> four(lanes.begin(), lanes.begin() + 4);
+  ExpectLanesMatchScalar<kBatchLanes4>(four);
+}
+
 TEST(BatchSimulator, PassiveLanesEqualTheScalarKernel) {
   SimulationConfig base;
   base.controller.type = ControllerType::kPassive;

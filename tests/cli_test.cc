@@ -45,7 +45,8 @@ TEST(Cli, SimulateWritesTraceSummaryAndPlot) {
   // The header of the contract's trace section, written out here rather than taken from the code.
   EXPECT_EQ(line,
             "time_s,road_m,body_disp_m,body_vel_mps,wheel_disp_m,wheel_vel_mps,pressure_pa,"
-            "spool_m,body_acc_mps2,force_n,current_a,reference_m,susp_defl_m,tyre_defl_m");
+            "spool_m,body_acc_mps2,force_n,current_a,reference_m,susp_defl_m,tyre_defl_m,"
+            "mass_estimate_kg");
   const Study study = LoadStudy(kStudy);
   const TraceResult expected = SimulateTrace(study.config);
   std::size_t rows = 0;

@@ -6,8 +6,9 @@ bool Fittable(FitMode mode, TraceColumn column) {
   if (mode == FitMode::kActuator)
     return column == TraceColumn::kForce || column == TraceColumn::kPressure ||
            column == TraceColumn::kSpool;
+  // Not the road and reference (inputs), nor M' (the controller's own estimate).
   return column != TraceColumn::kTime && column != TraceColumn::kRoad &&
-         column != TraceColumn::kReference;
+         column != TraceColumn::kReference && column != TraceColumn::kMassEstimate;
 }
 
 const char* HydraulicParameterName(HydraulicParameter p) {

@@ -48,11 +48,14 @@ class Result:
     """One simulation (afcis.simulate)."""
     @property
     def trace(self) -> dict[str, npt.NDArray[np.float64]]:
-        """Column name (time_s, road_m, body_disp_m, ..., tyre_defl_m) -> a read-only
-        float64 view of the C++ trace (one row per control sample; no copy)."""
+        """Column name (time_s, road_m, body_disp_m, ..., tyre_defl_m, mass_estimate_kg)
+        -> a read-only float64 view of the C++ trace (one row per control sample; no
+        copy). mass_estimate_kg is M' at each sample: constant unless
+        controller.mass_estimator is "rls" or "nn"."""
     @property
     def metrics(self) -> dict[str, float]:
-        """The docs/model.md section-7 metrics (units: summary.json's metric_units)."""
+        """The docs/model.md section-7 metrics (units: summary.json's metric_units),
+        final_mass_estimate (kg, M' at the last sample) among them."""
     @property
     def diverged(self) -> bool: ...
     @property

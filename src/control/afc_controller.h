@@ -2,6 +2,8 @@
 // (docs/model.md section 2). At each sample t_k:
 //   e = r - zs, de = dr - vs,  F_pd = kp e + kd de
 //   Q' = fa - M' as                      (estimated disturbance, paper eq. 4)
+//   M' = mass_estimate, or with an online estimator (pd_afc) its estimate after
+//        this sample's update (control/mass_estimator.h)
 //   F_cmd = F_pd + Q' (pd_afc) or F_pd (pd)
 //   i_k = clamp(kf (F_cmd - fa), -i_max, +i_max)
 // The inner loop realises the paper's weighting function W(s) (assumption).
@@ -11,6 +13,7 @@
 #include <random>
 
 #include "control/controller_params.h"
+#include "control/mass_estimator.h"
 
 namespace afcis {
 
@@ -20,6 +23,8 @@ struct Measurement {
   T body_vel;   // vs, m/s
   T body_acc;   // as, m/s^2
   T force;      // fa, N
+  T susp_defl;  // d = zs - zu, m: ride height, which the sensor model leaves ideal
+  T susp_vel;   // dv = vs - vu, m/s: likewise
 };
 
 template <typename T>
@@ -28,6 +33,7 @@ class AfcController {
   AfcController(const ControllerParams& params, double current_limit)
       : params_(params),
         current_limit_(current_limit),
+        estimator_(params),
         noise_(params.sensor.seed),
         filter_gain_(params.sensor.filter_time_constant > 0.0
                          ? 1.0 - std::exp(-1.0 / (params.rate *
@@ -40,11 +46,21 @@ class AfcController {
     const Measurement<T> m = Sense(ideal);
     const T f_pd = params_.kp * (r - m.body_disp) + params_.kd * (dr - m.body_vel);
     T f_cmd = f_pd;
-    if (params_.type == ControllerType::kPdAfc) f_cmd += m.force - params_.mass_estimate * m.body_acc;
+    if (estimator_.active()) {
+      const T& mass = estimator_.Update(m.body_acc, m.force, m.susp_defl, m.susp_vel);
+      f_cmd += m.force - mass * m.body_acc;
+    } else if (params_.type == ControllerType::kPdAfc) {
+      f_cmd += m.force - params_.mass_estimate * m.body_acc;
+    }
     T current = params_.force_gain * (f_cmd - m.force);
     if (current > T(current_limit_)) current = T(current_limit_);
     if (current < T(-current_limit_)) current = T(-current_limit_);
     return current;
+  }
+
+  // M' of the last command (mass_estimate without an online estimator), kg.
+  T mass_estimate() const {
+    return estimator_.active() ? estimator_.estimate() : T(params_.mass_estimate);
   }
 
  private:
@@ -63,11 +79,15 @@ class AfcController {
       filtered_.body_acc += filter_gain_ * (raw.body_acc - filtered_.body_acc);
       filtered_.force += filter_gain_ * (raw.force - filtered_.force);
     }
-    return filtered_;
+    Measurement<T> sensed = filtered_;
+    sensed.susp_defl = ideal.susp_defl;
+    sensed.susp_vel = ideal.susp_vel;
+    return sensed;
   }
 
   ControllerParams params_;
   double current_limit_;
+  MassEstimator<T> estimator_;
   std::mt19937_64 noise_;
   std::normal_distribution<double> gauss_{0.0, 1.0};
   double filter_gain_;

@@ -52,6 +52,18 @@ json ControllerJson(const SimulationConfig& config) {
              {"mass_estimate_kg", c.mass_estimate},
              {"force_gain_a_per_n", c.force_gain},
              {"reference", c.reference == ReferenceType::kRoad ? "road" : "zero"}};
+  // The online mass estimator (mass_estimate_kg is then its start, theta_0).
+  const MassEstimatorParams& e = c.estimator;
+  gains["mass_estimator"] = e.type == MassEstimatorType::kFixed ? "fixed"
+                            : e.type == MassEstimatorType::kRls ? "rls"
+                                                                : "nn";
+  if (e.type == MassEstimatorType::kRls) {
+    gains["estimator_forgetting"] = e.forgetting;
+    gains["estimator_p0_s4_per_m2"] = e.p0;
+  } else if (e.type == MassEstimatorType::kNn) {
+    gains["nn_hidden"] = e.hidden;
+    gains["nn_rate"] = e.rate;
+  }
   const ShaperParams& s = config.shaper;
   const ImpulseSequence sequence = DesignShaper(s);
   json impulses = json::array();

@@ -21,7 +21,11 @@
 //     not read), controller.rate, simulation.duration and substeps, integrator
 //     rk4, and whether the actuator is present (passive or not);
 //   per lane: every vehicle, actuator and controller number, tyre contact,
-//     controller type pd / pd_afc, reference type, and the impulse sequence.
+//     controller type pd / pd_afc, reference type, the mass estimator and the
+//     impulse sequence. A lane's mass estimator (control/mass_estimator.h) is the
+//     scalar MassEstimator<double> itself, updated once per sample on the lane's
+//     own measurements: its state is small and its cost is per sample, not per
+//     stage, so it stays scalar and is the same code by construction.
 // Not batched: CVODE and sensor models (noise, filter); BatchIncompatibility says
 // why, and the caller runs those through Simulate.
 //
@@ -47,6 +51,7 @@
 #include <string>
 #include <variant>
 
+#include "control/mass_estimator.h"
 #include "sim/rk4.h"
 #include "sim/sampled_loop.h"
 #include "sim/simulation_config.h"
@@ -369,6 +374,12 @@ std::array<SimulationOutcome, B> RunBatch(std::span<const SimulationConfig> lane
     plant[c] = MakeChunkPlant<W>(lanes, c * W);
     controller[c] = MakeChunkController<W>(lanes, c * W);
   }
+  std::array<MassEstimator<double>, B> estimator;
+  std::array<bool, C> chunk_estimates{};
+  for (int l = 0; l < used; ++l) {
+    estimator[l] = MassEstimator<double>(lanes[l].controller);
+    if (estimator[l].active()) chunk_estimates[l / W] = true;
+  }
   const std::array<int, B> reference_source = ReferenceSources<B>(lanes, shapers);
 
   std::array<SimulationOutcome, B> outcomes{};
@@ -403,15 +414,25 @@ std::array<SimulationOutcome, B> RunBatch(std::span<const SimulationConfig> lane
       const ChunkState<W>& xc = x[c];
       const Vec<W> acc = BodyAcceleration(plant[c], present, xc);
       const Vec<W> force = ActuatorForce(plant[c], present, xc);
-      current[c] = present ? Command(controller[c], r, dr, xc[kZs], xc[kVs], acc, force) : Vec<W>{};
       const Vec<W> susp_defl = xc[kZs] - xc[kZu];
+      if (chunk_estimates[c]) {
+        const Vec<W> susp_vel = xc[kVs] - xc[kVu];
+        for (int l = 0; l < W; ++l) {
+          const int lane = c * W + l;
+          if (alive[lane] && estimator[lane].active())
+            controller[c].mass_estimate[l] =
+                estimator[lane].Update(acc[l], force[l], susp_defl[l], susp_vel[l]);
+        }
+      }
+      current[c] = present ? Command(controller[c], r, dr, xc[kZs], xc[kVs], acc, force) : Vec<W>{};
       const Vec<W> tyre_defl = xc[kZu] - zr;
       for (int l = 0; l < W; ++l) {
         const int lane = c * W + l;
         if (!alive[lane]) continue;
         observe(lane, TraceRow<double>{t, zr, xc[kZs][l], xc[kVs][l], xc[kZu][l], xc[kVu][l],
                                        xc[kPl][l], xc[kXv][l], acc[l], force[l], current[c][l],
-                                       r[l], susp_defl[l], tyre_defl[l]});
+                                       r[l], susp_defl[l], tyre_defl[l],
+                                       controller[c].mass_estimate[l]});
         outcomes[lane].rows = k + 1;
       }
     }

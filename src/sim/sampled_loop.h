@@ -1,7 +1,8 @@
 // The sampled-data loop shared by every integrator (docs/model.md sections 2, 5, 6).
-// At t_k = k / rate, k = 0..N: read the measurements of x(t_k), compute i_k,
-// log row k, then integrate to t_{k+1} with i_k held. A state that turns
-// non-finite, or |pl| > 10 Ps, stops the run at that sample (diverged).
+// At t_k = k / rate, k = 0..N: read the measurements of x(t_k), compute i_k
+// (the mass estimator, if any, updates with sample k first), log row k, then
+// integrate to t_{k+1} with i_k held. A state that turns non-finite, or
+// |pl| > 10 Ps, stops the run at that sample (diverged).
 // zr(t_{k+1}) comes from the stepper when it has it (the end of its last RK4
 // stage), so a costly road (iso8608: 200 cosines) is not evaluated twice there.
 #pragma once
@@ -60,10 +61,13 @@ SimulationOutcome RunSampledLoop(const QuarterCar<T>& plant, AfcController<T>& c
     const ReferenceSample ref = EvaluateReference(road, shaper, reference, t);
     const T acc = plant.BodyAcceleration(x);
     const T force = plant.ActuatorForce(x);
-    const T current = controller.Command(T(ref.position), T(ref.velocity),
-                                         Measurement<T>{x[kZs], x[kVs], acc, force});
+    const T susp_defl = x[kZs] - x[kZu];
+    const T current = controller.Command(
+        T(ref.position), T(ref.velocity),
+        Measurement<T>{x[kZs], x[kVs], acc, force, susp_defl, x[kVs] - x[kVu]});
     observe(TraceRow<T>{T(t), T(zr), x[kZs], x[kVs], x[kZu], x[kVu], x[kPl], x[kXv], acc,
-                        force, current, T(ref.position), x[kZs] - x[kZu], x[kZu] - T(zr)});
+                        force, current, T(ref.position), susp_defl, x[kZu] - T(zr),
+                        controller.mass_estimate()});
     outcome.rows = k + 1;
     if (k == last_sample) break;
     const double t_next = static_cast<double>(k + 1) / rate;

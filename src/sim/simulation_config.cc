@@ -8,6 +8,11 @@ long SimulationConfig::SampleCount() const {
   return std::lround(simulation.duration * controller.rate);
 }
 
+void MatchControllerModel(SimulationConfig& config) {
+  config.controller.model_spring_stiffness = config.vehicle.spring_stiffness;
+  config.controller.model_damping = config.vehicle.damping;
+}
+
 StageGrid StageGridOf(const SimulationConfig& config) {
   return {config.controller.rate, config.simulation.substeps, config.SampleCount()};
 }

@@ -34,6 +34,12 @@ struct SimulationConfig {
   long SampleCount() const;
 };
 
+// Sets the controller's model of the spring and damper (ControllerParams::
+// model_spring_stiffness, model_damping) to config.vehicle's, as the study does
+// for its design car. A configuration built by hand that runs an online mass
+// estimator calls this once its vehicle is the design car (or sets both itself).
+void MatchControllerModel(SimulationConfig& config);
+
 // The sample and RK4 stage times of a run of `config`.
 StageGrid StageGridOf(const SimulationConfig& config);
 

@@ -31,14 +31,15 @@ struct TraceRow {
   T reference_m;    // r(t_k), the (shaped) reference
   T susp_defl_m;    // zs - zu
   T tyre_defl_m;    // zu - zr
+  T mass_estimate_kg;  // M'_k, the AFC mass the command at t_k used (constant unless estimated)
 };
 
 // The columns in header order.
 enum class TraceColumn {
   kTime, kRoad, kBodyDisp, kBodyVel, kWheelDisp, kWheelVel, kPressure,
-  kSpool, kBodyAcc, kForce, kCurrent, kReference, kSuspDefl, kTyreDefl,
+  kSpool, kBodyAcc, kForce, kCurrent, kReference, kSuspDefl, kTyreDefl, kMassEstimate,
 };
-inline constexpr int kTraceColumns = 14;
+inline constexpr int kTraceColumns = 15;
 
 template <typename T>
 struct TraceColumnSpec {
@@ -64,12 +65,13 @@ inline constexpr std::array<TraceColumnSpec<T>, kTraceColumns> kTraceSchema{{
     {TraceColumn::kReference, "reference_m", "m", &TraceRow<T>::reference_m},
     {TraceColumn::kSuspDefl, "susp_defl_m", "m", &TraceRow<T>::susp_defl_m},
     {TraceColumn::kTyreDefl, "tyre_defl_m", "m", &TraceRow<T>::tyre_defl_m},
+    {TraceColumn::kMassEstimate, "mass_estimate_kg", "kg", &TraceRow<T>::mass_estimate_kg},
 }};
 
 constexpr bool SchemaIsInEnumOrder() {
   for (int c = 0; c < kTraceColumns; ++c)
     if (static_cast<int>(kTraceSchema<double>[c].column) != c) return false;
-  return static_cast<int>(TraceColumn::kTyreDefl) + 1 == kTraceColumns;
+  return static_cast<int>(TraceColumn::kMassEstimate) + 1 == kTraceColumns;
 }
 static_assert(SchemaIsInEnumOrder(), "kTraceSchema must list the columns in TraceColumn order");
 
@@ -106,7 +108,7 @@ constexpr std::optional<TraceColumn> FindTraceColumn(std::string_view name) {
 template <typename T>
 using Trace = std::vector<TraceRow<T>>;
 
-// "time_s,road_m,...,tyre_defl_m".
+// "time_s,road_m,...,tyre_defl_m,mass_estimate_kg".
 std::string TraceHeader();
 
 void WriteTraceCsv(const Trace<double>& trace, std::ostream& out);

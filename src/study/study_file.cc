@@ -15,6 +15,7 @@
 
 #include "base/join.h"
 #include "study/csv_table.h"
+#include "study/estimator_overrides.h"
 #include "study/study_error.h"
 #include "study/toml_shape.h"
 #include "study/study_keys.h"
@@ -289,6 +290,8 @@ class StudyReader {
 
   void DeriveDefaults() {
     SimulationConfig& c = study_.config;
+    // The controller's model of spring and damper (mass estimators): the design's [vehicle].
+    MatchControllerModel(c);
     if (!Given("controller", "mass_estimate")) {
       c.controller.mass_estimate = c.vehicle.sprung_mass;
       study_.derived["controller.mass_estimate"] = "derived from vehicle.sprung_mass";
@@ -488,6 +491,8 @@ std::vector<std::string> ApplyOverride(toml::table& document, std::string_view k
     std::vector<std::string> notes;
     if (key == "road.type" && value.is_string())
       notes = DropRoadKeysOfOtherTypes(section, value.as_string()->get(), label);
+    if (key == "controller.type" && value.is_string())  // estimator: see estimator_overrides.h
+      notes = DropEstimatorKeys(section, value.as_string()->get(), label);
     InsertMoved(section, spec->Name(), value);
     return notes;
   }

@@ -19,6 +19,7 @@ constexpr std::array<std::string_view, 2> kPresetNames{"zain2008", "lin1997"};
 constexpr std::array<std::string_view, 2> kTyreContactNames{"bilateral", "unilateral"};
 constexpr std::array<std::string_view, 3> kControllerTypeNames{"passive", "pd", "pd_afc"};
 constexpr std::array<std::string_view, 2> kReferenceNames{"road", "zero"};
+constexpr std::array<std::string_view, 3> kMassEstimatorNames{"fixed", "rls", "nn"};
 constexpr std::array<std::string_view, 6> kShaperTypeNames{"none", "zv",   "zvd",
                                                            "zvdd", "zvdn", "ei"};
 constexpr std::array<std::string_view, 5> kRoadTypeNames{"bump", "step", "sine", "iso8608", "csv"};
@@ -169,6 +170,21 @@ const KeySpec kKeys[] = {
      .upper = 1e8, AFCIS_NUMBER(config, controller.kd)},
     {.path = "controller.mass_estimate", .unit = "kg", .doc = "M', the AFC estimated mass (default: vehicle.sprung_mass)",
      .lower = 0, .upper = 1e5, AFCIS_NUMBER(config, controller.mass_estimate)},
+    {.path = "controller.mass_estimator", .kind = KeyKind::kEnum,
+     .doc = "M' online (pd_afc only): fixed keeps mass_estimate; rls (recursive least squares) "
+            "and nn (perceptron) start from it and follow the body's force balance",
+     .choices = kMassEstimatorNames,
+     AFCIS_CHOICE(config, controller.estimator.type, kMassEstimatorNames)},
+    {.path = "controller.estimator_forgetting", .unit = "-",
+     .doc = "rls forgetting factor lambda (1: no forgetting)", .lower = 0, .upper = 1,
+     .lower_open = true, AFCIS_NUMBER(config, controller.estimator.forgetting)},
+    {.path = "controller.estimator_p0", .unit = "s^4/m^2", .doc = "rls initial covariance P_0",
+     .lower = 0, .upper = 1e12, .lower_open = true, AFCIS_NUMBER(config, controller.estimator.p0)},
+    {.path = "controller.nn_hidden", .kind = KeyKind::kInteger, .unit = "-",
+     .doc = "nn hidden tanh units H", .lower = 1, .upper = kMaxHidden,
+     AFCIS_NUMBER(config, controller.estimator.hidden)},
+    {.path = "controller.nn_rate", .unit = "-", .doc = "nn learning rate eta", .lower = 0,
+     .upper = 1e3, .lower_open = true, AFCIS_NUMBER(config, controller.estimator.rate)},
     {.path = "controller.force_gain", .unit = "A/N", .doc = "kf, inner force loop gain",
      .lower = 0, .upper = 1, AFCIS_NUMBER(config, controller.force_gain)},
     {.path = "controller.reference", .kind = KeyKind::kEnum,
@@ -348,6 +364,37 @@ std::pair<const KeySpec*, std::size_t> ConfigKey(const SimulationConfig& config,
   return {spec, mode};
 }
 
+// The estimator's keys set to other than their defaults on a controller that has
+// no AFC loop to use them; an estimator with theta_0 = 0 (its clamp and scaling
+// divide by it).
+std::optional<KeyConflict> EstimatorConflict(const ControllerParams& c) {
+  const MassEstimatorParams& e = c.estimator;
+  if (c.type != ControllerType::kPdAfc) {
+    const MassEstimatorParams d;
+    const std::string type(kControllerTypeNames[static_cast<std::size_t>(c.type)]);
+    const std::string requirement = "applies to controller.type = \"pd_afc\" only, not to \"" +
+                                    type + "\" (no AFC loop uses M'): remove it";
+    const std::pair<const char*, double> keys[] = {
+        {"controller.mass_estimator", static_cast<double>(e.type)},
+        {"controller.estimator_forgetting", e.forgetting},
+        {"controller.estimator_p0", e.p0},
+        {"controller.nn_hidden", e.hidden},
+        {"controller.nn_rate", e.rate}};
+    const double defaults[] = {static_cast<double>(d.type), d.forgetting, d.p0,
+                               static_cast<double>(d.hidden), d.rate};
+    for (std::size_t i = 0; i < std::size(keys); ++i)
+      if (keys[i].second != defaults[i])
+        return KeyConflict{keys[i].first, "controller.type", keys[i].second, requirement};
+    return std::nullopt;
+  }
+  if (e.type != MassEstimatorType::kFixed && !(c.mass_estimate > 0))
+    return KeyConflict{"controller.mass_estimate", "controller.mass_estimator", c.mass_estimate,
+                       "must be > 0 kg with controller.mass_estimator = \"" +
+                           std::string(kMassEstimatorNames[static_cast<std::size_t>(e.type)]) +
+                           "\" (theta_0, the estimate's start and the centre of its range)"};
+  return std::nullopt;
+}
+
 }  // namespace
 
 bool KeySpec::Indexed() const { return path.starts_with(kModePattern); }
@@ -474,6 +521,8 @@ std::optional<KeyConflict> FindKeyConflict(const SimulationConfig& config, const
   const std::string at_rate = "controller.rate = " + FormatNumber(rate) + " Hz";
   const std::string nyquist_text = "must be < controller.rate / 2 = " + FormatNumber(nyquist) +
                                    " Hz (the Nyquist frequency at " + at_rate + ")";
+
+  if (auto c = EstimatorConflict(config.controller)) return c;
 
   auto mode_conflict = [&](const ShaperMode& mode, std::string key) -> std::optional<KeyConflict> {
     if (mode.type == ShaperType::kNone || mode.frequency < nyquist) return std::nullopt;

@@ -127,7 +127,10 @@ struct KeyConflict {
 
 inline constexpr long long kMaxTraceRows = 50'000'000;  // about 5.6 GB at 14 doubles a row
 
-// The first violated relation, checked in this order: every shaper mode's
+// The first violated relation, checked in this order: an online mass
+// estimator's keys (controller.mass_estimator, estimator_*, nn_*) away from
+// their defaults with a controller.type other than pd_afc, and theta_0 =
+// controller.mass_estimate = 0 with an estimator; every shaper mode's
 // frequency < rate / 2 (modes of type "none" are exempt: they do not use it);
 // iso8608 band_high > band_low; metrics psd_band_high > psd_band_low and
 // <= rate / 2; duration * rate + 1 <= kMaxTraceRows; duration * rate within a

@@ -15,7 +15,7 @@ def test_trace_columns_are_views_of_the_cpp_buffer():
     result = afcis.simulate(afcis.load_study(STUDIES / "paper_2008" / "afc.toml"))
     address, row_bytes, rows = result._trace_buffer()
     assert rows == result.rows == 5001
-    assert row_bytes == 14 * 8  # one TraceRow<double>: 14 doubles, no padding
+    assert row_bytes == 15 * 8  # one TraceRow<double>: 15 doubles, no padding
     trace = result.trace
     assert list(trace) == result.columns
     for c, (name, column) in enumerate(trace.items()):
@@ -41,7 +41,7 @@ def test_reading_the_trace_copies_nothing():
     tracemalloc.stop()
     grown = sum(stat.size_diff for stat in after.compare_to(before, "filename"))
     one_column = 5001 * 8
-    assert grown < one_column, f"{grown} bytes allocated reading 14 columns of {one_column} bytes"
+    assert grown < one_column, f"{grown} bytes allocated reading 15 columns of {one_column} bytes"
     assert np.isfinite(total)
 
 
