@@ -559,11 +559,11 @@ parameters = ["alpha"]
     l[5].erase(l[5].rfind(',') + 1);
     l[5] += "nan";
   });
-  EXPECT_NE(e.find(file + ":6: column 14 \"tyre_defl_m\" = \"nan\": NaN is not allowed"),
+  EXPECT_NE(e.find(file + ":6: column 15 \"mass_estimate_kg\" = \"nan\": NaN is not allowed"),
             std::string::npos)
       << e;
   e = error_with([](std::vector<std::string>& l) { l[7].erase(l[7].rfind(',') + 1); });
-  EXPECT_NE(e.find(file + ":8: column 14 \"tyre_defl_m\": empty cell"), std::string::npos) << e;
+  EXPECT_NE(e.find(file + ":8: column 15 \"mass_estimate_kg\": empty cell"), std::string::npos) << e;
   // A missing file.
   fs::remove(dir_ / "data/t.csv");
   EXPECT_NE(RunError(study).find(file + ": no such file"), std::string::npos);

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "cli_support.h"
+#include "objectives/metrics.h"
 #include "tuners/hydraulic_fit.h"
 
 namespace afcis {
@@ -79,8 +80,8 @@ TEST_F(RunReports, TuneReportsEveryScenarioAndItsStudiesReproduceTheNumbers) {
   std::map<std::string, json> tuned;
   for (const json& sc : s["scenarios"]) {
     const std::string name = sc["name"];
-    EXPECT_EQ(sc["initial"].size(), 14u) << name;  // every metric
-    EXPECT_EQ(sc["tuned"].size(), 14u) << name;
+    EXPECT_EQ(sc["initial"].size(), kMetricTable.size()) << name;  // every metric
+    EXPECT_EQ(sc["tuned"].size(), kMetricTable.size()) << name;
     tuned[name] = sc["tuned"];
     // Each scenario's studies simulate to exactly the reported numbers.
     for (const char* which : {"initial", "tuned"}) {

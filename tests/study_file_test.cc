@@ -232,7 +232,7 @@ TEST_F(StudyFileTest, EnumNamesMatchTheKernelNames) {
   const KeySpec* preset = FindKey("vehicle.preset");
   for (std::size_t i = 0; i < preset->choices.size(); ++i)
     EXPECT_EQ(preset->choices[i], PresetName(static_cast<Preset>(i)));
-  EXPECT_EQ(FindKey("metrics.psd_signal")->choices.size(), 13u);
+  EXPECT_EQ(FindKey("metrics.psd_signal")->choices.size(), 14u);
   EXPECT_EQ(FindKey("metrics.psd_signal")->choices.front(), "road_m");
 }
 
@@ -565,8 +565,8 @@ TEST_F(StudyFileTest, CsvRoad) {
   EXPECT_EQ(s.config.road.csv_height, (std::vector<double>{0, 0.02, 0}));
 
   // A trace written by the simulator is a valid road: time_s and road_m.
-  Write("trace.csv", TraceHeader() + "\n" + "0,1,0,0,0,0,0,0,0,0,0,0,0,0\n" +
-                         "0.001,2,0,0,0,0,0,0,0,0,0,0,0,0\n");
+  Write("trace.csv", TraceHeader() + "\n" + "0,1,0,0,0,0,0,0,0,0,0,0,0,0,290\n" +
+                         "0.001,2,0,0,0,0,0,0,0,0,0,0,0,0,290\n");
   const Study t = Load("[road]\ntype = \"csv\"\npath = \"trace.csv\"\n");
   EXPECT_EQ(t.config.road.csv_height, (std::vector<double>{1, 2}));
 
