@@ -78,6 +78,23 @@ def test_simulate_many_categorical_and_numeric_text():
     assert got["rms_body_acc"][0] == plain.metrics["rms_body_acc"]  # the streaming form equals the trace form here
 
 
+def test_mass_estimate_column_and_metric():
+    # A car 50 kg heavier than the design's M' = 290 kg: RLS follows it (docs/model.md 2.1).
+    s = afcis.load_study(AFC, {"controller.mass_estimate": 290.0, "vehicle.sprung_mass": 340.0,
+                               "controller.mass_estimator": "rls"})
+    r = afcis.simulate(s)
+    m = r.trace["mass_estimate_kg"]
+    assert r.columns[-1] == "mass_estimate_kg" and m[0] == 290.0
+    assert abs(m[-1] - 340.0) < 0.34 and r.metrics["final_mass_estimate"] == m[-1]
+    fixed = afcis.simulate(afcis.load_study(AFC))
+    assert (fixed.trace["mass_estimate_kg"] == fixed.trace["mass_estimate_kg"][0]).all()
+    many = afcis.simulate_many(s, {"controller.mass_estimator": ["fixed", "rls", "nn"]})
+    assert many["final_mass_estimate"][0] == 290.0
+    assert many["final_mass_estimate"][1] == r.metrics["final_mass_estimate"]
+    with pytest.raises(afcis.StudyError, match=r'controller.mass_estimator=rls: applies to controller.type = "pd_afc" only, not to "pd"'):
+        afcis.load_study(AFC, {"controller.type": "pd", "controller.mass_estimator": "rls"})
+
+
 def test_objective_needs_a_tune_study():
     with pytest.raises(afcis.StudyError):
         afcis.objective(afcis.load_study(AFC))
