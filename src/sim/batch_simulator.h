@@ -22,10 +22,10 @@
 //     rk4, and whether the actuator is present (passive or not);
 //   per lane: every vehicle, actuator and controller number, tyre contact,
 //     controller type pd / pd_afc, reference type, the mass estimator and the
-//     impulse sequence. A lane's mass estimator (control/mass_estimator.h) is the
-//     scalar MassEstimator<double> itself, updated once per sample on the lane's
-//     own measurements: its state is small and its cost is per sample, not per
-//     stage, so it stays scalar and is the same code by construction.
+//     impulse sequence. The RLS estimator (control/mass_estimator.h) runs on the
+//     chunk's lanes as vectors, with the dead band and the clamp as selects; the
+//     perceptron of a lane is the scalar MassEstimator<double> itself, updated
+//     once per sample on that lane's measurements (its tanh are scalar calls).
 // Not batched: CVODE and sensor models (noise, filter); BatchIncompatibility says
 // why, and the caller runs those through Simulate.
 //
@@ -166,6 +166,51 @@ struct ChunkController {
   Vec<W> kp, kd, mass_estimate, force_gain, current_limit;
   Mask<W> afc;
 };
+
+// MassEstimator<double>'s RLS on W lanes; lanes without RLS (off) hold benign
+// values that the selects never pick.
+template <int W>
+struct ChunkRls {
+  Mask<W> on;
+  Vec<W> theta, p, lower, upper, lambda, ks, bs;
+};
+
+template <int W>
+ChunkRls<W> MakeChunkRls(std::span<const SimulationConfig> lanes, int first_lane) {
+  ChunkRls<W> e{};
+  for (int l = 0; l < W; ++l) {
+    const int lane = first_lane + l;
+    const ControllerParams* c =
+        lane < static_cast<int>(lanes.size()) ? &lanes[lane].controller : nullptr;
+    const bool on = c != nullptr && c->type == ControllerType::kPdAfc &&
+                    c->estimator.type == MassEstimatorType::kRls;
+    if (on) CheckMassEstimator(*c);
+    e.on[l] = on ? -1 : 0;
+    e.theta[l] = on ? c->mass_estimate : 0.0;
+    e.p[l] = on ? c->estimator.p0 : 1.0;
+    e.lower[l] = on ? c->mass_estimate / 4.0 : 0.0;
+    e.upper[l] = on ? 4.0 * c->mass_estimate : 0.0;
+    e.lambda[l] = on ? c->estimator.forgetting : 1.0;
+    e.ks[l] = on ? c->model_spring_stiffness : 0.0;
+    e.bs[l] = on ? c->model_damping : 0.0;
+  }
+  return e;
+}
+
+// MassEstimator::Update of the RLS lanes that are outside the dead band.
+template <int W>
+void UpdateRls(ChunkRls<W>& e, const Vec<W>& phi, const Vec<W>& fa, const Vec<W>& d,
+               const Vec<W>& dv) {
+  const Mask<W> informative = e.on & (Abs<W>(phi) >= kEstimatorDeadBand);
+  if (!AnyLane<W>(informative)) return;
+  const Vec<W> y = fa - e.ks * d - e.bs * dv;
+  const Vec<W> k = e.p * phi / (e.lambda + phi * phi * e.p);
+  Vec<W> theta = e.theta + k * (y - phi * e.theta);
+  theta = theta < e.lower ? e.lower : theta;
+  theta = theta > e.upper ? e.upper : theta;
+  e.theta = informative ? theta : e.theta;
+  e.p = informative ? (e.p - k * phi * e.p) / e.lambda : e.p;
+}
 
 template <int W>
 ChunkPlant<W> MakeChunkPlant(std::span<const SimulationConfig> lanes, int first_lane) {
@@ -374,11 +419,17 @@ std::array<SimulationOutcome, B> RunBatch(std::span<const SimulationConfig> lane
     plant[c] = MakeChunkPlant<W>(lanes, c * W);
     controller[c] = MakeChunkController<W>(lanes, c * W);
   }
-  std::array<MassEstimator<double>, B> estimator;
-  std::array<bool, C> chunk_estimates{};
+  std::array<ChunkRls<W>, C> rls;
+  std::array<bool, C> chunk_rls{}, chunk_nn{};
+  std::array<MassEstimator<double>, B> nn;  // the perceptron lanes' own estimators
+  for (int c = 0; c < C; ++c) {
+    rls[c] = MakeChunkRls<W>(lanes, c * W);
+    chunk_rls[c] = AnyLane<W>(rls[c].on);
+  }
   for (int l = 0; l < used; ++l) {
-    estimator[l] = MassEstimator<double>(lanes[l].controller);
-    if (estimator[l].active()) chunk_estimates[l / W] = true;
+    if (lanes[l].controller.estimator.type != MassEstimatorType::kNn) continue;
+    nn[l] = MassEstimator<double>(lanes[l].controller);
+    if (nn[l].active()) chunk_nn[l / W] = true;
   }
   const std::array<int, B> reference_source = ReferenceSources<B>(lanes, shapers);
 
@@ -415,13 +466,18 @@ std::array<SimulationOutcome, B> RunBatch(std::span<const SimulationConfig> lane
       const Vec<W> acc = BodyAcceleration(plant[c], present, xc);
       const Vec<W> force = ActuatorForce(plant[c], present, xc);
       const Vec<W> susp_defl = xc[kZs] - xc[kZu];
-      if (chunk_estimates[c]) {
+      if (chunk_rls[c] || chunk_nn[c]) {
         const Vec<W> susp_vel = xc[kVs] - xc[kVu];
-        for (int l = 0; l < W; ++l) {
+        if (chunk_rls[c]) {
+          UpdateRls<W>(rls[c], acc, force, susp_defl, susp_vel);
+          controller[c].mass_estimate =
+              rls[c].on ? rls[c].theta : controller[c].mass_estimate;
+        }
+        for (int l = 0; l < W && chunk_nn[c]; ++l) {
           const int lane = c * W + l;
-          if (alive[lane] && estimator[lane].active())
+          if (alive[lane] && nn[lane].active())
             controller[c].mass_estimate[l] =
-                estimator[lane].Update(acc[l], force[l], susp_defl[l], susp_vel[l]);
+                nn[lane].Update(acc[l], force[l], susp_defl[l], susp_vel[l]);
         }
       }
       current[c] = present ? Command(controller[c], r, dr, xc[kZs], xc[kVs], acc, force) : Vec<W>{};
