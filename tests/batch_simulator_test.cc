@@ -137,9 +137,9 @@ TEST(BatchSimulator, LiftOffOnAHighBumpEqualsTheScalarKernel) {
   ExpectLanesMatchScalar<kBatchLanes4>(lanes);
 }
 
-// Lanes with each online mass estimator and its settings, beside fixed and pd
-// lanes, on a car 70 kg heavier than the design, unilateral on a 10 cm bump on
-// one lane: the M' trace and every other column bit for bit the scalar kernel's.
+// Lanes with each online mass estimator and its settings (two RLS lanes held at
+// their clamps), beside fixed and pd lanes, on a car 70 kg heavier than the
+// design: the M' trace and every other column bit for bit the scalar kernel's.
 TEST(BatchSimulator, MassEstimatorLanesEqualTheScalarKernelBitForBit) {
   SimulationConfig base;
   MatchControllerModel(base);
@@ -149,6 +149,7 @@ TEST(BatchSimulator, MassEstimatorLanesEqualTheScalarKernelBitForBit) {
   lanes[2].controller.estimator.type = MassEstimatorType::kRls;
   lanes[2].controller.estimator.forgetting = 0.98;
   lanes[2].controller.estimator.p0 = 20.0;
+  lanes[2].controller.mass_estimate = 1500.0;  // held at its lower clamp, 375 kg
   lanes[2].shaper.primary.type = ShaperType::kZvdd;
   lanes[3].controller.estimator.type = MassEstimatorType::kNn;
   lanes[4].controller.estimator.type = MassEstimatorType::kNn;
@@ -157,6 +158,7 @@ TEST(BatchSimulator, MassEstimatorLanesEqualTheScalarKernelBitForBit) {
   lanes[5].controller.type = ControllerType::kPd;
   lanes[6].controller.estimator.type = MassEstimatorType::kRls;
   lanes[6].vehicle.tyre_contact = TyreContact::kUnilateral;
+  lanes[6].controller.mass_estimate = 80.0;  // held at its upper clamp, 320 kg
   lanes[7].controller.estimator.type = MassEstimatorType::kNn;
   lanes[7].controller.mass_estimate = 200.0;
   lanes[7].controller.estimator.hidden = 1;
@@ -167,6 +169,8 @@ TEST(BatchSimulator, MassEstimatorLanesEqualTheScalarKernelBitForBit) {
     EXPECT_NE(ScalarRun(lanes[l], road).trace.back().mass_estimate_kg,
               lanes[l].controller.mass_estimate)
         << "lane " << l;
+  EXPECT_EQ(ScalarRun(lanes[2], road).trace.back().mass_estimate_kg, 375.0);
+  EXPECT_EQ(ScalarRun(lanes[6], road).trace.back().mass_estimate_kg, 320.0);
   std::vector<SimulationConfig> four(lanes.begin(), lanes.begin() + 4);
   ExpectLanesMatchScalar<kBatchLanes4>(four);
 }

@@ -212,6 +212,23 @@ void UpdateRls(ChunkRls<W>& e, const Vec<W>& phi, const Vec<W>& fa, const Vec<W>
   e.p = informative ? (e.p - k * phi * e.p) / e.lambda : e.p;
 }
 
+// The chunk's M' at this sample: its RLS lanes as vectors, then its perceptron
+// lanes (nn[l], alive[l]: the chunk's own) one by one.
+template <int W>
+void UpdateMassEstimates(ChunkRls<W>& rls, bool any_rls, MassEstimator<double>* nn, bool any_nn,
+                         const bool* alive, const ChunkState<W>& x, const Vec<W>& acc,
+                         const Vec<W>& force, const Vec<W>& susp_defl, ChunkController<W>& k) {
+  if (!any_rls && !any_nn) return;
+  const Vec<W> susp_vel = x[kVs] - x[kVu];
+  if (any_rls) {
+    UpdateRls<W>(rls, acc, force, susp_defl, susp_vel);
+    k.mass_estimate = rls.on ? rls.theta : k.mass_estimate;
+  }
+  for (int l = 0; l < W && any_nn; ++l)
+    if (alive[l] && nn[l].active())
+      k.mass_estimate[l] = nn[l].Update(acc[l], force[l], susp_defl[l], susp_vel[l]);
+}
+
 template <int W>
 ChunkPlant<W> MakeChunkPlant(std::span<const SimulationConfig> lanes, int first_lane) {
   ChunkPlant<W> p;
@@ -466,20 +483,8 @@ std::array<SimulationOutcome, B> RunBatch(std::span<const SimulationConfig> lane
       const Vec<W> acc = BodyAcceleration(plant[c], present, xc);
       const Vec<W> force = ActuatorForce(plant[c], present, xc);
       const Vec<W> susp_defl = xc[kZs] - xc[kZu];
-      if (chunk_rls[c] || chunk_nn[c]) {
-        const Vec<W> susp_vel = xc[kVs] - xc[kVu];
-        if (chunk_rls[c]) {
-          UpdateRls<W>(rls[c], acc, force, susp_defl, susp_vel);
-          controller[c].mass_estimate =
-              rls[c].on ? rls[c].theta : controller[c].mass_estimate;
-        }
-        for (int l = 0; l < W && chunk_nn[c]; ++l) {
-          const int lane = c * W + l;
-          if (alive[lane] && nn[lane].active())
-            controller[c].mass_estimate[l] =
-                nn[lane].Update(acc[l], force[l], susp_defl[l], susp_vel[l]);
-        }
-      }
+      UpdateMassEstimates<W>(rls[c], chunk_rls[c], &nn[c * W], chunk_nn[c], &alive[c * W], xc, acc,
+                             force, susp_defl, controller[c]);
       current[c] = present ? Command(controller[c], r, dr, xc[kZs], xc[kVs], acc, force) : Vec<W>{};
       const Vec<W> tyre_defl = xc[kZu] - zr;
       for (int l = 0; l < W; ++l) {
