@@ -419,6 +419,22 @@ TEST(MetricTable, FindMetricByName) {
   EXPECT_FALSE(FindMetric("").has_value());
 }
 
+// final_mass_estimate is M' of the last row (docs/model.md section 2.1), in the
+// trace form and the streaming form, whatever M' did before.
+TEST(MetricTable, FinalMassEstimateIsTheLastRowsMass) {
+  Trace<double> trace(50, TraceRow<double>{});
+  for (std::size_t k = 0; k < trace.size(); ++k) {
+    trace[k].time_s = 1e-3 * k;
+    trace[k].mass_estimate_kg = 290.0 + 3.0 * k - (k == 49 ? 100.0 : 0.0);
+  }
+  const MetricContext ctx;
+  EXPECT_EQ(ComputeMetrics(trace, ctx).final_mass_estimate, 290.0 + 147.0 - 100.0);
+  StreamingMetrics streaming(ctx, static_cast<long>(trace.size()));
+  for (const TraceRow<double>& row : trace) streaming.Add(row);
+  EXPECT_EQ(streaming.Finish().final_mass_estimate, 290.0 + 147.0 - 100.0);
+  EXPECT_EQ(FindMetric("final_mass_estimate")->unit, "kg");
+}
+
 TEST(MetricTable, ComfortLabelBoundaries) {
   EXPECT_EQ(ComfortLabel(0.0), "not uncomfortable");
   EXPECT_EQ(ComfortLabel(0.3149), "not uncomfortable");
