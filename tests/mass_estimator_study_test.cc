@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/study_point.h"
 #include "study/resolved_study.h"
 #include "study/study_error.h"
 #include "study/study_file.h"
@@ -135,12 +136,29 @@ TEST(MassEstimatorStudy, TuningAndSweepVariablesNameTheKeys) {
       "[[sweep.variables]]\npath = \"controller.nn_hidden\"\nvalues = [2, 64]\n");
   const SweepSpec w = ReadSweepSpec(sweep);
   ASSERT_EQ(w.variables.size(), 2u);
-  const SimulationConfig point = PointConfig(sweep.config, w.variables, {0.9, 0.9});
+  const RoadType road = sweep.config.road.type;
+  const SimulationConfig point = ConfigAtPoint(sweep, SweepPoint(w.variables, {0.9, 0.9}, road));
   EXPECT_EQ(point.controller.estimator.type, MassEstimatorType::kNn);
   EXPECT_EQ(point.controller.estimator.hidden, 64);
-  SimulationConfig pd = sweep.config;
-  pd.controller.type = ControllerType::kPd;
-  EXPECT_TRUE(FindKeyConflict(PointConfig(pd, w.variables, {0.9, 0.0}), sweep.psd));
+  EXPECT_EQ(point.controller.model_spring_stiffness, sweep.config.vehicle.spring_stiffness);
+  Study pd = sweep;
+  pd.config.controller.type = ControllerType::kPd;
+  EXPECT_TRUE(FindKeyConflict(ConfigAtPoint(pd, SweepPoint(w.variables, {0.9, 0.0}, road)), sweep.psd));
+}
+
+// A scenario changes the plant, not the design: the controller's model of the
+// spring stays the base car's when the scenario's car is stiffer and heavier.
+TEST(MassEstimatorStudy, AScenarioOfAnotherCarKeepsTheDesignsModel) {
+  const Study base = Parse(
+      "[study]\nkind = \"tune\"\n[controller]\nmass_estimator = \"rls\"\n"
+      "[[objective.scenarios]]\nname = \"stiff\"\n\"vehicle.spring_stiffness\" = 30000\n"
+      "\"vehicle.sprung_mass\" = 400\n");
+  const std::vector<NamedStudy> scenarios = ReadScenarios(base);
+  ASSERT_EQ(scenarios.size(), 1u);
+  const SimulationConfig c = ConfigAtPoint(base, {}, &scenarios[0].study);
+  EXPECT_EQ(c.vehicle.spring_stiffness, 30000.0);
+  EXPECT_EQ(c.controller.model_spring_stiffness, base.config.vehicle.spring_stiffness);
+  EXPECT_EQ(c.controller.mass_estimate, base.config.vehicle.sprung_mass);
 }
 
 }  // namespace
