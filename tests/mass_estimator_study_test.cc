@@ -9,12 +9,12 @@
 #include <vector>
 
 #include "engine/study_point.h"
+#include "engine/sweep_spec.h"
+#include "engine/tune_spec.h"
 #include "study/resolved_study.h"
 #include "study/study_error.h"
 #include "study/study_file.h"
 #include "study/study_keys.h"
-#include "study/sweep_spec.h"
-#include "study/tune_spec.h"
 
 namespace afcis {
 namespace {
