@@ -145,8 +145,9 @@ TEST(MassEstimator, RlsTargetIsTheModelledForceBalance) {
 TEST(MassEstimator, RlsIsClampedToAQuarterAndFourTimesTheStart) {
   ControllerParams p = EstimatorParams(MassEstimatorType::kRls);
   p.estimator.p0 = 1e12;
-  MassEstimator<double> high(p), low(p);
-  EXPECT_EQ(high.Update(1.0, 1e6, 0.0, 0.0), 4.0 * 290.0);
+  MassEstimator<double> high(p), higher(p), low(p);
+  EXPECT_EQ(high.Update(1.0, 2000.0, 0.0, 0.0), 4.0 * 290.0);  // 2000 kg: just past the clamp
+  EXPECT_EQ(higher.Update(1.0, 1e6, 0.0, 0.0), 4.0 * 290.0);
   EXPECT_EQ(low.Update(1.0, -1e6, 0.0, 0.0), 290.0 / 4.0);
   EXPECT_EQ(low.Update(1.0, 10.0, 0.0, 0.0), 290.0 / 4.0);  // 10 kg: still below the clamp
 }
