@@ -137,6 +137,44 @@ TEST(BatchSimulator, LiftOffOnAHighBumpEqualsTheScalarKernel) {
   ExpectLanesMatchScalar<kBatchLanes4>(lanes);
 }
 
+// Lanes with each online mass estimator and its settings (two RLS lanes held at
+// their clamps), beside fixed and pd lanes, on a car 70 kg heavier than the
+// design: the M' trace and every other column bit for bit the scalar kernel's.
+TEST(BatchSimulator, MassEstimatorLanesEqualTheScalarKernelBitForBit) {
+  SimulationConfig base;
+  MatchControllerModel(base);
+  base.vehicle.sprung_mass = 360;
+  std::vector<SimulationConfig> lanes(8, base);
+  lanes[1].controller.estimator.type = MassEstimatorType::kRls;
+  lanes[2].controller.estimator.type = MassEstimatorType::kRls;
+  lanes[2].controller.estimator.forgetting = 0.98;
+  lanes[2].controller.estimator.p0 = 20.0;
+  lanes[2].controller.mass_estimate = 1500.0;  // held at its lower clamp, 375 kg
+  lanes[2].shaper.primary.type = ShaperType::kZvdd;
+  lanes[3].controller.estimator.type = MassEstimatorType::kNn;
+  lanes[4].controller.estimator.type = MassEstimatorType::kNn;
+  lanes[4].controller.estimator.hidden = kMaxHidden;
+  lanes[4].controller.estimator.rate = 2.0;
+  lanes[5].controller.type = ControllerType::kPd;
+  lanes[6].controller.estimator.type = MassEstimatorType::kRls;
+  lanes[6].vehicle.tyre_contact = TyreContact::kUnilateral;
+  lanes[6].controller.mass_estimate = 80.0;  // held at its upper clamp, 320 kg
+  lanes[7].controller.estimator.type = MassEstimatorType::kNn;
+  lanes[7].controller.mass_estimate = 200.0;
+  lanes[7].controller.estimator.hidden = 1;
+  ExpectLanesMatchScalar<kBatchLanes8>(lanes);
+  // The estimates move (the test is not about constants).
+  const Road road = MakeRoad(base.road);
+  for (int l : {1, 3, 7})
+    EXPECT_NE(ScalarRun(lanes[l], road).trace.back().mass_estimate_kg,
+              lanes[l].controller.mass_estimate)
+        << "lane " << l;
+  EXPECT_EQ(ScalarRun(lanes[2], road).trace.back().mass_estimate_kg, 375.0);
+  EXPECT_EQ(ScalarRun(lanes[6], road).trace.back().mass_estimate_kg, 320.0);
+  std::vector<SimulationConfig> four(lanes.begin(), lanes.begin() + 4);
+  ExpectLanesMatchScalar<kBatchLanes4>(four);
+}
+
 TEST(BatchSimulator, PassiveLanesEqualTheScalarKernel) {
   SimulationConfig base;
   base.controller.type = ControllerType::kPassive;

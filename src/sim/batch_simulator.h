@@ -21,7 +21,11 @@
 //     not read), controller.rate, simulation.duration and substeps, integrator
 //     rk4, and whether the actuator is present (passive or not);
 //   per lane: every vehicle, actuator and controller number, tyre contact,
-//     controller type pd / pd_afc, reference type, and the impulse sequence.
+//     controller type pd / pd_afc, reference type, the mass estimator and the
+//     impulse sequence. The RLS estimator (control/mass_estimator.h) runs on the
+//     chunk's lanes as vectors, with the dead band and the clamp as selects; the
+//     perceptron of a lane is the scalar MassEstimator<double> itself, updated
+//     once per sample on that lane's measurements (its tanh are scalar calls).
 // Not batched: CVODE and sensor models (noise, filter); BatchIncompatibility says
 // why, and the caller runs those through Simulate.
 //
@@ -47,6 +51,7 @@
 #include <string>
 #include <variant>
 
+#include "control/mass_estimator.h"
 #include "sim/rk4.h"
 #include "sim/sampled_loop.h"
 #include "sim/simulation_config.h"
@@ -161,6 +166,68 @@ struct ChunkController {
   Vec<W> kp, kd, mass_estimate, force_gain, current_limit;
   Mask<W> afc;
 };
+
+// MassEstimator<double>'s RLS on W lanes; lanes without RLS (off) hold benign
+// values that the selects never pick.
+template <int W>
+struct ChunkRls {
+  Mask<W> on;
+  Vec<W> theta, p, lower, upper, lambda, ks, bs;
+};
+
+template <int W>
+ChunkRls<W> MakeChunkRls(std::span<const SimulationConfig> lanes, int first_lane) {
+  ChunkRls<W> e{};
+  for (int l = 0; l < W; ++l) {
+    const int lane = first_lane + l;
+    const ControllerParams* c =
+        lane < static_cast<int>(lanes.size()) ? &lanes[lane].controller : nullptr;
+    const bool on = c != nullptr && c->type == ControllerType::kPdAfc &&
+                    c->estimator.type == MassEstimatorType::kRls;
+    if (on) CheckMassEstimator(*c);
+    e.on[l] = on ? -1 : 0;
+    e.theta[l] = on ? c->mass_estimate : 0.0;
+    e.p[l] = on ? c->estimator.p0 : 1.0;
+    e.lower[l] = on ? c->mass_estimate / 4.0 : 0.0;
+    e.upper[l] = on ? 4.0 * c->mass_estimate : 0.0;
+    e.lambda[l] = on ? c->estimator.forgetting : 1.0;
+    e.ks[l] = on ? c->model_spring_stiffness : 0.0;
+    e.bs[l] = on ? c->model_damping : 0.0;
+  }
+  return e;
+}
+
+// MassEstimator::Update of the RLS lanes that are outside the dead band.
+template <int W>
+void UpdateRls(ChunkRls<W>& e, const Vec<W>& phi, const Vec<W>& fa, const Vec<W>& d,
+               const Vec<W>& dv) {
+  const Mask<W> informative = e.on & (Abs<W>(phi) >= kEstimatorDeadBand);
+  if (!AnyLane<W>(informative)) return;
+  const Vec<W> y = fa - e.ks * d - e.bs * dv;
+  const Vec<W> k = e.p * phi / (e.lambda + phi * phi * e.p);
+  Vec<W> theta = e.theta + k * (y - phi * e.theta);
+  theta = theta < e.lower ? e.lower : theta;
+  theta = theta > e.upper ? e.upper : theta;
+  e.theta = informative ? theta : e.theta;
+  e.p = informative ? (e.p - k * phi * e.p) / e.lambda : e.p;
+}
+
+// The chunk's M' at this sample: its RLS lanes as vectors, then its perceptron
+// lanes (nn[l], alive[l]: the chunk's own) one by one.
+template <int W>
+void UpdateMassEstimates(ChunkRls<W>& rls, bool any_rls, MassEstimator<double>* nn, bool any_nn,
+                         const bool* alive, const ChunkState<W>& x, const Vec<W>& acc,
+                         const Vec<W>& force, const Vec<W>& susp_defl, ChunkController<W>& k) {
+  if (!any_rls && !any_nn) return;
+  const Vec<W> susp_vel = x[kVs] - x[kVu];
+  if (any_rls) {
+    UpdateRls<W>(rls, acc, force, susp_defl, susp_vel);
+    k.mass_estimate = rls.on ? rls.theta : k.mass_estimate;
+  }
+  for (int l = 0; l < W && any_nn; ++l)
+    if (alive[l] && nn[l].active())
+      k.mass_estimate[l] = nn[l].Update(acc[l], force[l], susp_defl[l], susp_vel[l]);
+}
 
 template <int W>
 ChunkPlant<W> MakeChunkPlant(std::span<const SimulationConfig> lanes, int first_lane) {
@@ -369,6 +436,18 @@ std::array<SimulationOutcome, B> RunBatch(std::span<const SimulationConfig> lane
     plant[c] = MakeChunkPlant<W>(lanes, c * W);
     controller[c] = MakeChunkController<W>(lanes, c * W);
   }
+  std::array<ChunkRls<W>, C> rls;
+  std::array<bool, C> chunk_rls{}, chunk_nn{};
+  std::array<MassEstimator<double>, B> nn;  // the perceptron lanes' own estimators
+  for (int c = 0; c < C; ++c) {
+    rls[c] = MakeChunkRls<W>(lanes, c * W);
+    chunk_rls[c] = AnyLane<W>(rls[c].on);
+  }
+  for (int l = 0; l < used; ++l) {
+    if (lanes[l].controller.estimator.type != MassEstimatorType::kNn) continue;
+    nn[l] = MassEstimator<double>(lanes[l].controller);
+    if (nn[l].active()) chunk_nn[l / W] = true;
+  }
   const std::array<int, B> reference_source = ReferenceSources<B>(lanes, shapers);
 
   std::array<SimulationOutcome, B> outcomes{};
@@ -403,15 +482,18 @@ std::array<SimulationOutcome, B> RunBatch(std::span<const SimulationConfig> lane
       const ChunkState<W>& xc = x[c];
       const Vec<W> acc = BodyAcceleration(plant[c], present, xc);
       const Vec<W> force = ActuatorForce(plant[c], present, xc);
-      current[c] = present ? Command(controller[c], r, dr, xc[kZs], xc[kVs], acc, force) : Vec<W>{};
       const Vec<W> susp_defl = xc[kZs] - xc[kZu];
+      UpdateMassEstimates<W>(rls[c], chunk_rls[c], &nn[c * W], chunk_nn[c], &alive[c * W], xc, acc,
+                             force, susp_defl, controller[c]);
+      current[c] = present ? Command(controller[c], r, dr, xc[kZs], xc[kVs], acc, force) : Vec<W>{};
       const Vec<W> tyre_defl = xc[kZu] - zr;
       for (int l = 0; l < W; ++l) {
         const int lane = c * W + l;
         if (!alive[lane]) continue;
         observe(lane, TraceRow<double>{t, zr, xc[kZs][l], xc[kVs][l], xc[kZu][l], xc[kVu][l],
                                        xc[kPl][l], xc[kXv][l], acc[l], force[l], current[c][l],
-                                       r[l], susp_defl[l], tyre_defl[l]});
+                                       r[l], susp_defl[l], tyre_defl[l],
+                                       controller[c].mass_estimate[l]});
         outcomes[lane].rows = k + 1;
       }
     }

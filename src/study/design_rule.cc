@@ -17,6 +17,8 @@ DerivedKeys DerivedKeys::Without(std::string_view path) const {
 }
 
 void ApplyDesignRule(SimulationConfig& c, const DerivedKeys& derived) {
+  // The controller's model of spring and damper (the mass estimators' target): the design car's.
+  MatchControllerModel(c);
   if (derived.mass_estimate) c.controller.mass_estimate = c.vehicle.sprung_mass;
   const double kp = c.controller.kp, kd = c.controller.kd, ms = c.vehicle.sprung_mass;
   ShaperMode& mode = c.shaper.primary;

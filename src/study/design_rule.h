@@ -2,6 +2,8 @@
 // from other keys when it leaves them out, evaluated from the configuration as
 // it stands at one point of a run:
 //   controller.mass_estimate = vehicle.sprung_mass
+//   the controller's model of spring and damper (ControllerParams::model_*, not keys,
+//   always derived) = vehicle.spring_stiffness, vehicle.damping
 //   shaper.frequency = sqrt(kp / ms) / (2 pi),  shaper.damping = kd / (2 sqrt(kp ms))
 //   shaper.design = "closed_loop": frequency and damping of the dominant body mode of
 //   the linearised sampled-data loop (src/analysis/closed_loop_shaper.h), last, once the
