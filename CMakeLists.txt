@@ -131,6 +131,46 @@ target_link_libraries(afcis_app PUBLIC afcis_parallel)
 add_executable(afcis src/app/main.cc)
 target_link_libraries(afcis PRIVATE afcis_app CLI11::CLI11)
 
+# The layers are linked into shared objects (the C++ library below, the Python
+# extension): position independent (the afcis binary links the same objects).
+set_target_properties(afcis_base afcis_kernel afcis_objectives afcis_tuners afcis_study
+  afcis_results afcis_parallel afcis_app PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# The public C++ library (src/api/, README "C++ library"): libafcis.so with the
+# public header <afcis/afcis.h>, standard types only. The layers and every
+# third-party library are linked in PRIVATE and their symbols kept local
+# (--exclude-libs), so a program using it needs none of their headers or
+# packages: find_package(afcis) finds no dependency.
+add_library(afcis_library SHARED src/api/afcis.cc src/api/bridge.cc)
+add_library(afcis::afcis ALIAS afcis_library)
+target_link_libraries(afcis_library PRIVATE afcis_app)
+target_link_options(afcis_library PRIVATE -Wl,--exclude-libs,ALL)
+target_compile_definitions(afcis_library PRIVATE AFCIS_BUILDING_LIBRARY)
+target_compile_features(afcis_library INTERFACE cxx_std_17)
+target_include_directories(afcis_library INTERFACE $<INSTALL_INTERFACE:include>)
+set_target_properties(afcis_library PROPERTIES OUTPUT_NAME afcis EXPORT_NAME afcis
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+
+# cmake --install build --prefix P: P/bin/afcis, P/lib/libafcis.so,
+# P/include/afcis/ and the package P/lib/cmake/afcis (examples/downstream/).
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS afcis RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS afcis_library EXPORT afcisTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES src/api/afcis.h src/api/afcis_types.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/afcis)
+set(AFCIS_CMAKE_PACKAGE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/afcis)
+install(EXPORT afcisTargets NAMESPACE afcis:: DESTINATION ${AFCIS_CMAKE_PACKAGE_DIR})
+configure_package_config_file(cmake/afcisConfig.cmake.in ${PROJECT_BINARY_DIR}/afcisConfig.cmake
+  INSTALL_DESTINATION ${AFCIS_CMAKE_PACKAGE_DIR})
+# 0.x: a minor version may change the API.
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/afcisConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/afcisConfig.cmake ${PROJECT_BINARY_DIR}/afcisConfigVersion.cmake
+  DESTINATION ${AFCIS_CMAKE_PACKAGE_DIR})
+
 if(AFCIS_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

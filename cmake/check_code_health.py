@@ -26,6 +26,7 @@ LAYERS = [
     ("results", ["src/results"]),
     ("parallel", ["src/parallel"]),
     ("commands", ["src/app"]),
+    ("api", ["src/api"]),
     ("python", ["python"]),
 ]
 MAX_FILE_LINES = 600
@@ -139,7 +140,7 @@ def main():
         if path.suffix not in SOURCE_SUFFIXES or not path.is_file():
             continue
         rel = path.relative_to(root).as_posix()
-        if rel.startswith(("build", "tests/", "bench/", ".")):
+        if rel.startswith(("build", "tests/", "bench/", "examples/", ".")):
             continue
         text = path.read_text(encoding="utf-8", errors="replace")
         lines = text.count("\n")

@@ -1,13 +1,8 @@
 # The Python package afcis (README "Python"): the C++ kernel, tuning and sweeps
 # as a pybind11 extension, built into build/python/afcis/ beside its
-# __init__.py, so that PYTHONPATH=build/python imports it; `cmake --install`
-# copies the package into the interpreter's site-packages.
+# __init__.py, so that PYTHONPATH=build/python imports it. `pip install .`
+# (pyproject.toml, setup.py) builds this target and installs the package.
 # The root CMakeLists.txt found Python3 (Debian's /usr/bin/python3) and pybind11.
-
-# The extension is a shared object: the static layer libraries it links must be
-# position independent (the afcis binary links the same objects).
-set_target_properties(afcis_base afcis_kernel afcis_objectives afcis_tuners afcis_study
-  afcis_results afcis_parallel afcis_app PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 set(AFCIS_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/afcis)
 file(GLOB AFCIS_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cc)
@@ -26,17 +21,6 @@ add_custom_target(afcis_python_files ALL
           ${CMAKE_CURRENT_SOURCE_DIR}/afcis/py.typed ${AFCIS_PYTHON_PACKAGE_DIR}/
   COMMENT "afcis Python package files")
 add_dependencies(afcis_python afcis_python_files)
-
-# The interpreter's own site-packages (Debian: /usr/local/lib/python3.X/dist-packages).
-if(NOT AFCIS_PYTHON_INSTALL_DIR)
-  execute_process(COMMAND ${Python3_EXECUTABLE} -c "import sysconfig; print(sysconfig.get_path('platlib'))"
-                  OUTPUT_VARIABLE _afcis_site OUTPUT_STRIP_TRAILING_WHITESPACE)
-  set(AFCIS_PYTHON_INSTALL_DIR ${_afcis_site} CACHE PATH "Where cmake --install puts the afcis package")
-endif()
-install(TARGETS afcis_python LIBRARY DESTINATION ${AFCIS_PYTHON_INSTALL_DIR}/afcis)
-foreach(f ${AFCIS_PYTHON_FILES})
-  install(FILES afcis/${f} DESTINATION ${AFCIS_PYTHON_INSTALL_DIR}/afcis)
-endforeach()
 
 # The pytest suite (tests/python/), against the afcis binary of this build;
 # building afcis_tests builds the package too, so ctest finds what it tests.

@@ -9,8 +9,9 @@ import numpy.typing as npt
 
 __version__: str
 
-OverrideValue = Union[bool, int, float, str, bytes, Sequence[Union[bool, int, float, str]]]
-Overrides = Union[Mapping[str, OverrideValue], Sequence[Union[str, bytes]], None]
+# Stub-only aliases (not names of the module).
+_OverrideValue = Union[bool, int, float, str, bytes, Sequence[Union[bool, int, float, str]]]
+_Overrides = Union[Mapping[str, _OverrideValue], Sequence[Union[str, bytes]], None]
 
 class StudyError(ValueError):
     """Bad input: the message `afcis` prints (after "afcis: error: ") before exit status 2."""
@@ -39,10 +40,11 @@ class Study:
         """Every key of the resolved study, defaults included, as nested dicts (summary.json's "configuration")."""
     def resolved_toml(self) -> str:
         """The resolved study as `afcis validate` prints it (units and ranges in comments)."""
-    def set(self, path: str, value: OverrideValue) -> None:
+    def set(self, path: str, value: _OverrideValue) -> None:
         """Overrides one key as `--set path=value` does (the study is read again with
         every override so far); raises StudyError and leaves the study unchanged if bad."""
     def copy(self) -> Study: ...
+    def __copy__(self) -> Study: ...
 
 class Result:
     """One simulation (afcis.simulate)."""
@@ -110,7 +112,7 @@ class Objective:
     def scipy_constraints(self, bounds: bool = False) -> list[dict[str, Any]]: ...
     def nonlinear_constraint(self) -> Any: ...
 
-def load_study(path_or_toml_text: Union[str, bytes, os.PathLike[str]], overrides: Overrides = None) -> Study:
+def load_study(path_or_toml_text: Union[str, bytes, os.PathLike[str]], overrides: _Overrides = None) -> Study:
     """Reads a study file (a str without newline or '=', or a path) or TOML text,
     with overrides as `--set` ({"controller.kp": 25000} or ["controller.kp=25000"];
     a str value is the CLI's text). Raises StudyError."""
