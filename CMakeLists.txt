@@ -175,6 +175,13 @@ if(AFCIS_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   file(GLOB AFCIS_TEST_SOURCES CONFIGURE_DEPENDS tests/*_test.cc)
+  if(AFCIS_SANITIZE)
+    # The derivative through ceres::Jet instantiates the whole kernel on Jet:
+    # instrumented, GCC takes over 14 minutes on it, so a sanitizer build could
+    # only compile it uninstrumented, and then it would repeat the plain build's
+    # test with nothing checked. It runs in the plain build only.
+    list(FILTER AFCIS_TEST_SOURCES EXCLUDE REGEX ".*/jet_derivative_test\\.cc$")
+  endif()
   add_executable(afcis_tests ${AFCIS_TEST_SOURCES})
   target_link_libraries(afcis_tests PRIVATE afcis_app GTest::gtest_main)
   # Where the tests read studies/ from. The mutation tool points its scratch
@@ -217,10 +224,6 @@ if(AFCIS_BUILD_TESTS)
                      --source ${PROJECT_SOURCE_DIR} --scratch ${PROJECT_BINARY_DIR}/mutation-check
                      --only zvdn-order-ignored --expect-killed)
     set_tests_properties(Mutation.ToolKillsOneMutation PROPERTIES LABELS mutation TIMEOUT 900)
-  endif()
-  if(AFCIS_SANITIZE)
-    # As tuners/hydraulic_fit.cc above: the whole kernel on Jet.
-    set_source_files_properties(tests/jet_derivative_test.cc PROPERTIES COMPILE_OPTIONS "-fno-sanitize=all;-g0")
   endif()
 endif()
 

@@ -26,10 +26,15 @@ add_dependencies(afcis_python afcis_python_files)
 # building afcis_tests builds the package too, so ctest finds what it tests.
 if(AFCIS_BUILD_TESTS)
   add_dependencies(afcis_tests afcis_python)
+  set(AFCIS_PYTEST_ENV "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;AFCIS_BINARY=$<TARGET_FILE:afcis>;AFCIS_SOURCE_DIR=${PROJECT_SOURCE_DIR};MPLBACKEND=Agg")
   add_test(NAME Python.pytest
-           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/python)
+           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/python
+                   --ignore=${PROJECT_SOURCE_DIR}/tests/python/test_gil.py)
+  set_tests_properties(Python.pytest PROPERTIES TIMEOUT 300 ENVIRONMENT "${AFCIS_PYTEST_ENV}")
   # RUN_SERIAL: test_gil measures two threads against one on the machine's two
   # cores; with another test beside it (ctest -j2) it would measure the load.
-  set_tests_properties(Python.pytest PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE
-    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;AFCIS_BINARY=$<TARGET_FILE:afcis>;AFCIS_SOURCE_DIR=${PROJECT_SOURCE_DIR};MPLBACKEND=Agg")
+  # The rest of the suite runs beside other tests.
+  add_test(NAME Python.pytest_gil
+           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/python/test_gil.py)
+  set_tests_properties(Python.pytest_gil PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE ENVIRONMENT "${AFCIS_PYTEST_ENV}")
 endif()
