@@ -9,8 +9,6 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
-# nlohmann::json's checks throw in every build (src/base/json_checks.h).
-add_compile_options("SHELL:-include ${CMAKE_CURRENT_SOURCE_DIR}/src/base/json_checks.h")
 
 option(AFCIS_NATIVE "Compile for this machine's CPU (-march=native, no FMA contraction)" OFF)
 option(AFCIS_BUILD_TESTS "Build the GoogleTest suite" ON)
@@ -72,13 +70,14 @@ endif()
 file(GLOB AFCIS_BASE_SOURCES CONFIGURE_DEPENDS src/base/*.cc)
 add_library(afcis_base STATIC ${AFCIS_BASE_SOURCES})
 target_include_directories(afcis_base PUBLIC src)
-target_link_libraries(afcis_base PUBLIC afcis_warnings Threads::Threads)
+# nlohmann-json through base/json.h, which every file includes instead of its header.
+target_link_libraries(afcis_base PUBLIC afcis_warnings Threads::Threads nlohmann_json::nlohmann_json)
 
 # Simulation kernel: model, control, road, sim, signal.
 file(GLOB AFCIS_KERNEL_SOURCES CONFIGURE_DEPENDS
   src/model/*.cc src/control/*.cc src/road/*.cc src/sim/*.cc src/signal/*.cc)
 add_library(afcis_kernel STATIC ${AFCIS_KERNEL_SOURCES})
-target_link_libraries(afcis_kernel PUBLIC afcis_base Eigen3::Eigen
+target_link_libraries(afcis_kernel PUBLIC afcis_base PRIVATE Eigen3::Eigen
   SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
   SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared)
 
@@ -92,7 +91,9 @@ target_link_libraries(afcis_objectives PUBLIC afcis_kernel)
 file(GLOB AFCIS_TUNERS_SOURCES CONFIGURE_DEPENDS tuners/*.cc)
 add_library(afcis_tuners STATIC ${AFCIS_TUNERS_SOURCES})
 target_include_directories(afcis_tuners PUBLIC .)
-target_link_libraries(afcis_tuners PUBLIC afcis_objectives NLopt::nlopt Ceres::ceres Boost::headers Pagmo::pagmo)
+# Eigen: in the headers (linearised_loop.h, hydraulic_fit.h); the rest in the sources only.
+target_link_libraries(afcis_tuners PUBLIC afcis_objectives Eigen3::Eigen
+  PRIVATE NLopt::nlopt Ceres::ceres Boost::headers Pagmo::pagmo)
 if(AFCIS_SANITIZE)
   # The Ceres fit instantiates the kernel on Jet by the thousand: instrumented,
   # GCC takes over 15 minutes on it on two cores. It stays uninstrumented (the
@@ -103,14 +104,13 @@ endif()
 # Study files: TOML in, a validated Study out; the specs of each study kind.
 file(GLOB AFCIS_STUDY_SOURCES CONFIGURE_DEPENDS src/study/*.cc)
 add_library(afcis_study STATIC ${AFCIS_STUDY_SOURCES})
-target_link_libraries(afcis_study PUBLIC afcis_tuners tomlplusplus::tomlplusplus
-  nlohmann_json::nlohmann_json)
+target_link_libraries(afcis_study PUBLIC afcis_tuners tomlplusplus::tomlplusplus)
 
 # Results: run folders, the SQLite catalogue, CSV/JSON/gnuplot/markdown writers, progress.
 file(GLOB AFCIS_RESULTS_SOURCES CONFIGURE_DEPENDS src/results/*.cc)
 add_library(afcis_results STATIC ${AFCIS_RESULTS_SOURCES})
 target_compile_definitions(afcis_results PUBLIC AFCIS_VERSION="${PROJECT_VERSION}")
-target_link_libraries(afcis_results PUBLIC afcis_study SQLite::SQLite3)
+target_link_libraries(afcis_results PUBLIC afcis_study PRIVATE SQLite::SQLite3)
 
 # Parallel execution across processes: the MPI task farm and its wire format.
 file(GLOB AFCIS_PARALLEL_SOURCES CONFIGURE_DEPENDS src/parallel/*.cc)
@@ -118,7 +118,7 @@ add_library(afcis_parallel STATIC ${AFCIS_PARALLEL_SOURCES})
 target_link_libraries(afcis_parallel PUBLIC afcis_results)
 if(AFCIS_WITH_MPI AND MPI_CXX_FOUND)
   target_compile_definitions(afcis_parallel PUBLIC AFCIS_WITH_MPI=1)
-  target_link_libraries(afcis_parallel PUBLIC MPI::MPI_CXX)
+  target_link_libraries(afcis_parallel PRIVATE MPI::MPI_CXX)
   message(STATUS "afcis: MPI sweeps enabled (${MPI_CXX_LIBRARIES})")
 endif()
 
@@ -183,7 +183,10 @@ if(AFCIS_BUILD_TESTS)
     list(FILTER AFCIS_TEST_SOURCES EXCLUDE REGEX ".*/jet_derivative_test\\.cc$")
   endif()
   add_executable(afcis_tests ${AFCIS_TEST_SOURCES})
-  target_link_libraries(afcis_tests PRIVATE afcis_app GTest::gtest_main)
+  # What tests include themselves: sqlite3.h (a catalogue cut short), Eigen
+  # (the plant's matrices), Boost's Sobol sequence, ceres/jet.h.
+  target_link_libraries(afcis_tests PRIVATE afcis_app GTest::gtest_main
+    SQLite::SQLite3 Eigen3::Eigen Boost::headers Ceres::ceres)
   # Where the tests read studies/ from. The mutation tool points its scratch
   # copy here at the original tree, so the test objects are the same and ccache serves them.
   set(AFCIS_TEST_SOURCE_DIR "${PROJECT_SOURCE_DIR}" CACHE PATH "Source tree the tests read studies from")

@@ -5,6 +5,8 @@
    (the LAYERS table below, bottom first).
 2. Size: no source file over 600 lines, no function over 120 lines, no layer
    folder with more than 35 % of the project's C++ lines (tests and bench aside).
+3. JSON: nlohmann's header is included by src/base/json.h alone (every file,
+   tests and benchmarks too, includes "base/json.h", whose checks throw).
 
 Usage: check_code_health.py SOURCE_DIR. Prints every violation; exit 1 if any.
 Function bodies are found by brace matching on the code with comments, strings
@@ -33,6 +35,7 @@ MAX_FILE_LINES = 600
 MAX_FUNCTION_LINES = 120
 MAX_FOLDER_SHARE = 0.35
 SOURCE_SUFFIXES = {".h", ".cc"}
+JSON_WRAPPER = "src/base/json.h"
 
 
 def layer_of(rel):
@@ -161,6 +164,14 @@ def main():
             if target is not None and target > layer:
                 problems.append(f"{rel}:{number}: includes \"{include}\" of layer "
                                 f"{LAYERS[target][0]}, above its own layer {LAYERS[layer][0]}")
+    for path in sorted(root.rglob("*")):
+        rel = path.relative_to(root).as_posix()
+        if path.suffix not in SOURCE_SUFFIXES or rel.startswith(("build", ".")) or rel == JSON_WRAPPER:
+            continue
+        for number, line in enumerate(path.read_text(encoding="utf-8", errors="replace").splitlines(), 1):
+            if re.match(r"\s*#\s*include\s*<nlohmann/", line):
+                problems.append(f"{rel}:{number}: includes nlohmann directly: include \"base/json.h\" "
+                                "(its checks throw; see that file)")
     for folder, lines in sorted(folder_lines.items()):
         if total and lines / total > MAX_FOLDER_SHARE:
             problems.append(f"{folder}/: {lines} of {total} lines ({100 * lines / total:.0f} %), over "

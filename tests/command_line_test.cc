@@ -6,8 +6,7 @@
 #include <fstream>
 #include <string>
 
-#include <nlohmann/json.hpp>
-
+#include "base/json.h"
 #include "cli_support.h"
 
 namespace afcis {

@@ -36,9 +36,8 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "app/run_command.h"
+#include "base/json.h"
 #include "cli_support.h"
 #include "results/catalog.h"
 

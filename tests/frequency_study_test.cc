@@ -7,13 +7,13 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <nlohmann/json.hpp>
 #include <regex>
 #include <sstream>
 #include <string>
 
 #include "app/paper/paper_closed_loop_mode.h"
 #include "cli_support.h"
+#include "base/json.h"
 #include "app/simulate_command.h"
 #include "results/report_table.h"
 #include "sim/simulator.h"

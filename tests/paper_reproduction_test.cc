@@ -19,10 +19,10 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 
+#include "base/json.h"
 #include "results/report_table.h"
 #include "cli_support.h"
 #include "trace_physics.h"

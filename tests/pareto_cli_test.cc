@@ -13,9 +13,8 @@
 #include <set>
 #include <sstream>
 
-#include <nlohmann/json.hpp>
-
 #include "app/pareto_problem.h"
+#include "base/json.h"
 #include "cli_support.h"
 #include "results/catalog.h"
 #include "tuners/pareto_front.h"

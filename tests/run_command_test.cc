@@ -10,11 +10,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <cmath>
 
+#include "base/json.h"
 #include "results/catalog.h"
 #include "cli_support.h"
 #include "trace_physics.h"

@@ -8,12 +8,12 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <nlohmann/json.hpp>
 #include <numbers>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "base/json.h"
 #include "cli_support.h"
 #include "tuners/hydraulic_fit.h"
 

@@ -9,8 +9,7 @@
 #include <fstream>
 #include <string>
 
-#include <nlohmann/json.hpp>
-
+#include "base/json.h"
 #include "cli_support.h"
 #include "results/catalog.h"
 

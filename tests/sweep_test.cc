@@ -12,12 +12,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 #include <thread>
 
 #include "app/run_command.h"
+#include "base/json.h"
 #include "results/catalog.h"
 #include "cli_support.h"
 

@@ -13,8 +13,7 @@
 #include <sstream>
 #include <string>
 
-#include <nlohmann/json.hpp>
-
+#include "base/json.h"
 #include "cli_support.h"
 
 namespace afcis {

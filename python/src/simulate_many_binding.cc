@@ -9,8 +9,6 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <optional>
@@ -18,6 +16,7 @@
 #include <vector>
 
 #include "app/sweep_command.h"
+#include "base/json.h"
 #include "base/number_text.h"
 #include "base/parallel_for.h"
 #include "bindings.h"

@@ -7,9 +7,8 @@
 // psd.png/.gp, summary.json and report.md.
 #pragma once
 
-#include <nlohmann/json.hpp>
-
 #include "results/catalog.h"
+#include "base/json.h"
 #include "app/run_context.h"
 #include "study/study_file.h"
 

@@ -8,8 +8,7 @@
 #include <string>
 #include <string_view>
 
-#include <nlohmann/json.hpp>
-
+#include "base/json.h"
 #include "base/number_text.h"
 #include "objectives/metrics.h"
 #include "results/run_folder.h"

@@ -12,9 +12,8 @@
 // LoadStudy reads) and report.md.
 #pragma once
 
-#include <nlohmann/json.hpp>
-
 #include "app/run_context.h"
+#include "base/json.h"
 #include "study/study_file.h"
 
 namespace afcis {

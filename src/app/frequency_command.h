@@ -10,9 +10,8 @@
 // (results/frequency_report.h, results/bode_plot.h).
 #pragma once
 
-#include <nlohmann/json.hpp>
-
 #include "app/run_context.h"
+#include "base/json.h"
 #include "results/catalog.h"
 #include "study/study_file.h"
 

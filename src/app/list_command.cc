@@ -6,9 +6,8 @@
 #include <cstdio>
 #include <fstream>
 
-#include <nlohmann/json.hpp>
-
 #include "app/run_command.h"
+#include "base/json.h"
 #include "base/number_text.h"
 #include "results/catalog.h"
 #include "results/run_folder.h"

@@ -13,9 +13,8 @@
 #include <cstdint>
 #include <optional>
 
-#include <nlohmann/json.hpp>
-
 #include "app/run_context.h"
+#include "base/json.h"
 #include "results/catalog.h"
 #include "study/study_file.h"
 

@@ -3,9 +3,8 @@
 #include <cstdio>
 #include <fstream>
 
-#include <nlohmann/json.hpp>
-
 #include "app/report_markdown.h"
+#include "base/json.h"
 #include "results/atomic_file.h"
 #include "results/gnuplot.h"
 #include "results/plot_manifest.h"

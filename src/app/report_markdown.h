@@ -8,11 +8,11 @@
 // come from CSV files (they live outside RUN_DIR).
 #pragma once
 
-#include <nlohmann/json.hpp>
-
 #include <filesystem>
 #include <optional>
 #include <string>
+
+#include "base/json.h"
 
 namespace afcis {
 

@@ -6,8 +6,7 @@
 #include <cstdint>
 #include <filesystem>
 
-#include <nlohmann/json.hpp>
-
+#include "base/json.h"
 #include "study/study_file.h"
 #include "objectives/metrics.h"
 #include "sim/simulator.h"

@@ -6,9 +6,8 @@
 // and the untuned study), summary.json and report.md.
 #pragma once
 
-#include <nlohmann/json.hpp>
-
 #include "results/catalog.h"
+#include "base/json.h"
 #include "app/run_context.h"
 #include "study/study_file.h"
 

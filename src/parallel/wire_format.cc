@@ -1,9 +1,8 @@
+#include "base/json.h"
 #include "parallel/wire_format.h"
 
 #include <cmath>
 #include <limits>
-
-#include <nlohmann/json.hpp>
 
 namespace afcis {
 namespace {

@@ -4,9 +4,9 @@
 // constraint per variant, the warnings.
 #pragma once
 
-#include <nlohmann/json.hpp>
-
 #include <string>
+
+#include "base/json.h"
 
 namespace afcis {
 

@@ -7,8 +7,7 @@
 // design damping, where V <= 0.05 (null when V > 0.05 already at f).
 #pragma once
 
-#include <nlohmann/json.hpp>
-
+#include "base/json.h"
 #include "sim/simulation_config.h"
 
 namespace afcis {

@@ -2,11 +2,10 @@
 // report.md and summary.json (src/app/fit_command.h says where each goes).
 #pragma once
 
-#include <nlohmann/json.hpp>
-
 #include <string>
 #include <vector>
 
+#include "base/json.h"
 #include "study/fit_spec.h"
 #include "tuners/hydraulic_fit.h"
 

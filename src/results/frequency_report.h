@@ -19,8 +19,7 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
+#include "base/json.h"
 #include "road/iso8608_road.h"
 #include "tuners/frequency_response.h"
 #include "tuners/iso_road_rms.h"

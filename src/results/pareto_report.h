@@ -13,8 +13,7 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
+#include "base/json.h"
 #include "study/pareto_spec.h"
 #include "tuners/multi_objective.h"
 

@@ -4,8 +4,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include <nlohmann/json.hpp>
-
+#include "base/json.h"
 #include "objectives/metrics.h"
 
 namespace afcis {

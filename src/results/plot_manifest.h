@@ -3,11 +3,11 @@
 // redraws exactly those, unchanged, and nothing else it finds in a folder.
 #pragma once
 
-#include <nlohmann/json.hpp>
-
 #include <filesystem>
 #include <string>
 #include <vector>
+
+#include "base/json.h"
 
 namespace afcis {
 

@@ -3,11 +3,11 @@
 // cell becomes a space: a cell never ends its row).
 #pragma once
 
-#include <nlohmann/json.hpp>
-
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "base/json.h"
 
 namespace afcis {
 

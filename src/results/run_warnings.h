@@ -12,11 +12,10 @@
 //   not_identifiable  a fitted parameter the traces do not determine
 #pragma once
 
-#include <nlohmann/json.hpp>
-
 #include <string>
 #include <vector>
 
+#include "base/json.h"
 #include "objectives/metrics.h"
 #include "sim/simulation_config.h"
 #include "tuners/nlopt_search.h"

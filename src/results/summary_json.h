@@ -2,8 +2,7 @@
 // units, the simulation outcome, the resolved configuration, the version.
 #pragma once
 
-#include <nlohmann/json.hpp>
-
+#include "base/json.h"
 #include "study/study_file.h"
 #include "objectives/metrics.h"
 #include "sim/sampled_loop.h"

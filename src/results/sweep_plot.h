@@ -7,12 +7,11 @@
 //     range [lower, upper] with the key's unit, log axes for log-scaled variables.
 #pragma once
 
-#include <nlohmann/json.hpp>
-
 #include <filesystem>
 #include <string>
 #include <vector>
 
+#include "base/json.h"
 #include "results/catalog.h"
 #include "study/sweep_spec.h"
 

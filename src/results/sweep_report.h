@@ -5,9 +5,9 @@
 // points).
 #pragma once
 
-#include <nlohmann/json.hpp>
-
 #include <string>
+
+#include "base/json.h"
 
 namespace afcis {
 

@@ -4,11 +4,10 @@
 // labelled as such; the warnings; the controller to take to a car).
 #pragma once
 
-#include <nlohmann/json.hpp>
-
 #include <string>
 #include <vector>
 
+#include "base/json.h"
 #include "objectives/composite_objective.h"
 #include "objectives/metrics.h"
 #include "results/run_warnings.h"

@@ -5,8 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-#include <nlohmann/json.hpp>
-
+#include "base/json.h"
 #include "objectives/metrics.h"
 #include "results/exact_json.h"
 

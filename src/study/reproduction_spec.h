@@ -13,11 +13,10 @@
 //   reach_bump_height      [lower, upper] m of the bump height searched, in (0, 1] (0.02, 0.08)
 #pragma once
 
-#include <nlohmann/json.hpp>
-
 #include <string>
 #include <vector>
 
+#include "base/json.h"
 #include "study/study_file.h"
 
 namespace afcis {

@@ -1,7 +1,6 @@
 #include "study/sweep_spec.h"
 
-#include <nlohmann/json.hpp>
-
+#include "base/json.h"
 #include "study/section_reader.h"
 #include "study/study_error.h"
 #include "study/study_keys.h"

@@ -4,11 +4,10 @@
 // instead of at the ideal mode of ms s^2 + kd s + kp, on the same bump.
 #pragma once
 
-#include <nlohmann/json.hpp>
-
 #include <ostream>
 
 #include "app/paper/paper_run.h"
+#include "base/json.h"
 
 namespace afcis {
 

@@ -2,11 +2,10 @@
 // an ISO 8608 random road ([reproduction] iso_class, iso_speed) instead of the bump.
 #pragma once
 
-#include <nlohmann/json.hpp>
-
 #include <ostream>
 
 #include "app/paper/paper_run.h"
+#include "base/json.h"
 
 namespace afcis {
 

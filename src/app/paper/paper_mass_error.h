@@ -2,11 +2,10 @@
 // impulses with the estimated mass M' off by the [reproduction] mass_ratios.
 #pragma once
 
-#include <nlohmann/json.hpp>
-
 #include <ostream>
 
 #include "app/paper/paper_run.h"
+#include "base/json.h"
 
 namespace afcis {
 

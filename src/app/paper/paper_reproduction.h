@@ -16,11 +16,10 @@
 // mass_ratios (M'/ms list), frequency_errors (list of relative errors).
 #pragma once
 
-#include <nlohmann/json.hpp>
-
 #include <string>
 
 #include "app/run_context.h"
+#include "base/json.h"
 #include "study/study_file.h"
 
 namespace afcis {

@@ -3,12 +3,11 @@
 // the compare run's summary; and the helpers the sections share.
 #pragma once
 
-#include <nlohmann/json.hpp>
-
 #include <string>
 #include <vector>
 
 #include "app/run_context.h"
+#include "base/json.h"
 #include "objectives/metrics.h"
 #include "study/reproduction_spec.h"
 #include "study/study_file.h"

@@ -4,11 +4,10 @@
 // Writes sensitivity.csv, closed_loop.csv and sensitivity.gp/.png into the run folder.
 #pragma once
 
-#include <nlohmann/json.hpp>
-
 #include <ostream>
 
 #include "app/paper/paper_run.h"
+#include "base/json.h"
 
 namespace afcis {
 

@@ -5,11 +5,10 @@
 // M' and the shaper where there is one).
 #pragma once
 
-#include <nlohmann/json.hpp>
-
 #include <ostream>
 
 #include "app/paper/paper_run.h"
+#include "base/json.h"
 
 namespace afcis {
 

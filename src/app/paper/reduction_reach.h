@@ -18,11 +18,10 @@
 // "not reachable in this box", with the largest R_4 and the closest pair.
 #pragma once
 
-#include <nlohmann/json.hpp>
-
 #include <ostream>
 
 #include "app/paper/paper_run.h"
+#include "base/json.h"
 
 namespace afcis {
 

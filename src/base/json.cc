@@ -1,4 +1,4 @@
-#include "base/json_checks.h"
+#include "base/json.h"
 
 #include <stdexcept>
 
