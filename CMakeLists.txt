@@ -106,11 +106,16 @@ file(GLOB AFCIS_STUDY_SOURCES CONFIGURE_DEPENDS src/study/*.cc)
 add_library(afcis_study STATIC ${AFCIS_STUDY_SOURCES})
 target_link_libraries(afcis_study PUBLIC afcis_tuners tomlplusplus::tomlplusplus)
 
+# The engine: a study resolved at a point (docs/model.md "Derived values"), for every kind and front end.
+file(GLOB AFCIS_ENGINE_SOURCES CONFIGURE_DEPENDS src/engine/*.cc)
+add_library(afcis_engine STATIC ${AFCIS_ENGINE_SOURCES})
+target_link_libraries(afcis_engine PUBLIC afcis_study)
+
 # Results: run folders, the SQLite catalogue, CSV/JSON/gnuplot/markdown writers, progress.
 file(GLOB AFCIS_RESULTS_SOURCES CONFIGURE_DEPENDS src/results/*.cc)
 add_library(afcis_results STATIC ${AFCIS_RESULTS_SOURCES})
 target_compile_definitions(afcis_results PUBLIC AFCIS_VERSION="${PROJECT_VERSION}")
-target_link_libraries(afcis_results PUBLIC afcis_study PRIVATE SQLite::SQLite3)
+target_link_libraries(afcis_results PUBLIC afcis_engine PRIVATE SQLite::SQLite3)
 
 # Parallel execution across processes: the MPI task farm and its wire format.
 file(GLOB AFCIS_PARALLEL_SOURCES CONFIGURE_DEPENDS src/parallel/*.cc)
@@ -134,7 +139,7 @@ target_link_libraries(afcis PRIVATE afcis_app CLI11::CLI11)
 # The layers are linked into shared objects (the C++ library below, the Python
 # extension): position independent (the afcis binary links the same objects).
 set_target_properties(afcis_base afcis_kernel afcis_objectives afcis_tuners afcis_study
-  afcis_results afcis_parallel afcis_app PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  afcis_engine afcis_results afcis_parallel afcis_app PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # The public C++ library (src/api/, README "C++ library"): libafcis.so with the
 # public header <afcis/afcis.h>, standard types only. The layers and every
