@@ -81,18 +81,31 @@ target_link_libraries(afcis_kernel PUBLIC afcis_base PRIVATE Eigen3::Eigen
   SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
   SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared)
 
+# Analyses of the kernel that are not searches: the linearised loop, frequency and
+# sine responses, the closed-loop shaper design, ISO road RMS; numerics (spline).
+file(GLOB AFCIS_ANALYSIS_SOURCES CONFIGURE_DEPENDS src/analysis/*.cc)
+add_library(afcis_analysis STATIC ${AFCIS_ANALYSIS_SOURCES})
+# Eigen: in linearised_loop.h. (ceres/jet.h, header only, from the system include path.)
+target_link_libraries(afcis_analysis PUBLIC afcis_kernel Eigen3::Eigen)
+
 # Metrics and composite objectives.
 file(GLOB AFCIS_OBJECTIVES_SOURCES CONFIGURE_DEPENDS objectives/*.cc)
 add_library(afcis_objectives STATIC ${AFCIS_OBJECTIVES_SOURCES})
 target_include_directories(afcis_objectives PUBLIC .)
 target_link_libraries(afcis_objectives PUBLIC afcis_kernel)
 
-# Optimisers and analyses: NLopt tuning, Ceres fitting, sweep designs, Pareto fronts.
+# Study files: TOML in, a validated Study out (reader, keys, variants, the design
+# rule). No optimiser: the kinds' own sections are read by the engine.
+file(GLOB AFCIS_STUDY_SOURCES CONFIGURE_DEPENDS src/study/*.cc)
+add_library(afcis_study STATIC ${AFCIS_STUDY_SOURCES})
+target_link_libraries(afcis_study PUBLIC afcis_analysis afcis_objectives tomlplusplus::tomlplusplus)
+
+# Optimisers only: NLopt tuning, pagmo populations, epsilon constraint, sweep designs, the Ceres fit.
 file(GLOB AFCIS_TUNERS_SOURCES CONFIGURE_DEPENDS tuners/*.cc)
 add_library(afcis_tuners STATIC ${AFCIS_TUNERS_SOURCES})
 target_include_directories(afcis_tuners PUBLIC .)
-# Eigen: in the headers (linearised_loop.h, hydraulic_fit.h); the rest in the sources only.
-target_link_libraries(afcis_tuners PUBLIC afcis_objectives Eigen3::Eigen
+# Eigen: in the headers (hydraulic_fit.h); the rest in the sources only.
+target_link_libraries(afcis_tuners PUBLIC afcis_objectives afcis_analysis Eigen3::Eigen
   PRIVATE NLopt::nlopt Ceres::ceres Boost::headers Pagmo::pagmo)
 if(AFCIS_SANITIZE)
   # The Ceres fit instantiates the kernel on Jet by the thousand: instrumented,
@@ -101,15 +114,11 @@ if(AFCIS_SANITIZE)
   set_source_files_properties(tuners/hydraulic_fit.cc PROPERTIES COMPILE_OPTIONS "-fno-sanitize=all;-g0")
 endif()
 
-# Study files: TOML in, a validated Study out; the specs of each study kind.
-file(GLOB AFCIS_STUDY_SOURCES CONFIGURE_DEPENDS src/study/*.cc)
-add_library(afcis_study STATIC ${AFCIS_STUDY_SOURCES})
-target_link_libraries(afcis_study PUBLIC afcis_tuners tomlplusplus::tomlplusplus)
-
 # The engine: a study resolved at a point (docs/model.md "Derived values"), for every kind and front end.
 file(GLOB AFCIS_ENGINE_SOURCES CONFIGURE_DEPENDS src/engine/*.cc)
 add_library(afcis_engine STATIC ${AFCIS_ENGINE_SOURCES})
-target_link_libraries(afcis_engine PUBLIC afcis_study)
+# Reading each kind's own sections (tune, sweep, pareto, fit, compare, frequency) lives here too.
+target_link_libraries(afcis_engine PUBLIC afcis_study afcis_tuners)
 
 # Results: run folders, the SQLite catalogue, CSV/JSON/gnuplot/markdown writers, progress.
 file(GLOB AFCIS_RESULTS_SOURCES CONFIGURE_DEPENDS src/results/*.cc)
@@ -138,7 +147,7 @@ target_link_libraries(afcis PRIVATE afcis_app CLI11::CLI11)
 
 # The layers are linked into shared objects (the C++ library below, the Python
 # extension): position independent (the afcis binary links the same objects).
-set_target_properties(afcis_base afcis_kernel afcis_objectives afcis_tuners afcis_study
+set_target_properties(afcis_base afcis_kernel afcis_analysis afcis_objectives afcis_tuners afcis_study
   afcis_engine afcis_results afcis_parallel afcis_app PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # The public C++ library (src/api/, README "C++ library"): libafcis.so with the

@@ -11,7 +11,7 @@
 #include "base/json.h"
 #include "app/run_context.h"
 #include "study/study_file.h"
-#include "study/sweep_spec.h"
+#include "engine/sweep_spec.h"
 
 namespace afcis {
 

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "base/json.h"
-#include "study/fit_spec.h"
+#include "engine/fit_spec.h"
 #include "tuners/hydraulic_fit.h"
 
 namespace afcis {

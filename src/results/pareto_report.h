@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "base/json.h"
-#include "study/pareto_spec.h"
+#include "engine/pareto_spec.h"
 #include "tuners/multi_objective.h"
 
 namespace afcis {

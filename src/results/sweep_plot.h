@@ -13,7 +13,7 @@
 
 #include "base/json.h"
 #include "results/catalog.h"
-#include "study/sweep_spec.h"
+#include "engine/sweep_spec.h"
 
 namespace afcis {
 
