@@ -13,8 +13,8 @@
 #include <set>
 #include <sstream>
 
-#include "app/pareto_problem.h"
 #include "base/json.h"
+#include "engine/pareto_problem.h"
 #include "cli_support.h"
 #include "results/catalog.h"
 #include "tuners/pareto_front.h"
