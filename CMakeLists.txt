@@ -9,8 +9,6 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
-# nlohmann::json's checks throw in every build (src/base/json_checks.h).
-add_compile_options("SHELL:-include ${CMAKE_CURRENT_SOURCE_DIR}/src/base/json_checks.h")
 
 option(AFCIS_NATIVE "Compile for this machine's CPU (-march=native, no FMA contraction)" OFF)
 option(AFCIS_BUILD_TESTS "Build the GoogleTest suite" ON)
@@ -72,13 +70,14 @@ endif()
 file(GLOB AFCIS_BASE_SOURCES CONFIGURE_DEPENDS src/base/*.cc)
 add_library(afcis_base STATIC ${AFCIS_BASE_SOURCES})
 target_include_directories(afcis_base PUBLIC src)
-target_link_libraries(afcis_base PUBLIC afcis_warnings Threads::Threads)
+# nlohmann-json through base/json.h, which every file includes instead of its header.
+target_link_libraries(afcis_base PUBLIC afcis_warnings Threads::Threads nlohmann_json::nlohmann_json)
 
 # Simulation kernel: model, control, road, sim, signal.
 file(GLOB AFCIS_KERNEL_SOURCES CONFIGURE_DEPENDS
   src/model/*.cc src/control/*.cc src/road/*.cc src/sim/*.cc src/signal/*.cc)
 add_library(afcis_kernel STATIC ${AFCIS_KERNEL_SOURCES})
-target_link_libraries(afcis_kernel PUBLIC afcis_base Eigen3::Eigen
+target_link_libraries(afcis_kernel PUBLIC afcis_base PRIVATE Eigen3::Eigen
   SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
   SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared)
 
@@ -86,7 +85,8 @@ target_link_libraries(afcis_kernel PUBLIC afcis_base Eigen3::Eigen
 # sine responses, the closed-loop shaper design, ISO road RMS; numerics (spline).
 file(GLOB AFCIS_ANALYSIS_SOURCES CONFIGURE_DEPENDS src/analysis/*.cc)
 add_library(afcis_analysis STATIC ${AFCIS_ANALYSIS_SOURCES})
-target_link_libraries(afcis_analysis PUBLIC afcis_kernel)
+# Eigen: in linearised_loop.h. (ceres/jet.h, header only, from the system include path.)
+target_link_libraries(afcis_analysis PUBLIC afcis_kernel Eigen3::Eigen)
 
 # Metrics and composite objectives.
 file(GLOB AFCIS_OBJECTIVES_SOURCES CONFIGURE_DEPENDS objectives/*.cc)
@@ -98,14 +98,15 @@ target_link_libraries(afcis_objectives PUBLIC afcis_kernel)
 # rule). No optimiser: the kinds' own sections are read by the engine.
 file(GLOB AFCIS_STUDY_SOURCES CONFIGURE_DEPENDS src/study/*.cc)
 add_library(afcis_study STATIC ${AFCIS_STUDY_SOURCES})
-target_link_libraries(afcis_study PUBLIC afcis_analysis afcis_objectives tomlplusplus::tomlplusplus
-  nlohmann_json::nlohmann_json)
+target_link_libraries(afcis_study PUBLIC afcis_analysis afcis_objectives tomlplusplus::tomlplusplus)
 
 # Optimisers only: NLopt tuning, pagmo populations, epsilon constraint, sweep designs, the Ceres fit.
 file(GLOB AFCIS_TUNERS_SOURCES CONFIGURE_DEPENDS tuners/*.cc)
 add_library(afcis_tuners STATIC ${AFCIS_TUNERS_SOURCES})
 target_include_directories(afcis_tuners PUBLIC .)
-target_link_libraries(afcis_tuners PUBLIC afcis_objectives afcis_analysis NLopt::nlopt Ceres::ceres Boost::headers Pagmo::pagmo)
+# Eigen: in the headers (hydraulic_fit.h); the rest in the sources only.
+target_link_libraries(afcis_tuners PUBLIC afcis_objectives afcis_analysis Eigen3::Eigen
+  PRIVATE NLopt::nlopt Ceres::ceres Boost::headers Pagmo::pagmo)
 if(AFCIS_SANITIZE)
   # The Ceres fit instantiates the kernel on Jet by the thousand: instrumented,
   # GCC takes over 15 minutes on it on two cores. It stays uninstrumented (the
@@ -123,7 +124,7 @@ target_link_libraries(afcis_engine PUBLIC afcis_study afcis_tuners)
 file(GLOB AFCIS_RESULTS_SOURCES CONFIGURE_DEPENDS src/results/*.cc)
 add_library(afcis_results STATIC ${AFCIS_RESULTS_SOURCES})
 target_compile_definitions(afcis_results PUBLIC AFCIS_VERSION="${PROJECT_VERSION}")
-target_link_libraries(afcis_results PUBLIC afcis_engine SQLite::SQLite3)
+target_link_libraries(afcis_results PUBLIC afcis_engine PRIVATE SQLite::SQLite3)
 
 # Parallel execution across processes: the MPI task farm and its wire format.
 file(GLOB AFCIS_PARALLEL_SOURCES CONFIGURE_DEPENDS src/parallel/*.cc)
@@ -131,7 +132,7 @@ add_library(afcis_parallel STATIC ${AFCIS_PARALLEL_SOURCES})
 target_link_libraries(afcis_parallel PUBLIC afcis_results)
 if(AFCIS_WITH_MPI AND MPI_CXX_FOUND)
   target_compile_definitions(afcis_parallel PUBLIC AFCIS_WITH_MPI=1)
-  target_link_libraries(afcis_parallel PUBLIC MPI::MPI_CXX)
+  target_link_libraries(afcis_parallel PRIVATE MPI::MPI_CXX)
   message(STATUS "afcis: MPI sweeps enabled (${MPI_CXX_LIBRARIES})")
 endif()
 
@@ -144,12 +145,62 @@ target_link_libraries(afcis_app PUBLIC afcis_parallel)
 add_executable(afcis src/app/main.cc)
 target_link_libraries(afcis PRIVATE afcis_app CLI11::CLI11)
 
+# The layers are linked into shared objects (the C++ library below, the Python
+# extension): position independent (the afcis binary links the same objects).
+set_target_properties(afcis_base afcis_kernel afcis_analysis afcis_objectives afcis_tuners afcis_study
+  afcis_engine afcis_results afcis_parallel afcis_app PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# The public C++ library (src/api/, README "C++ library"): libafcis.so with the
+# public header <afcis/afcis.h>, standard types only. The layers and every
+# third-party library are linked in PRIVATE and their symbols kept local
+# (--exclude-libs), so a program using it needs none of their headers or
+# packages: find_package(afcis) finds no dependency.
+add_library(afcis_library SHARED src/api/afcis.cc src/api/bridge.cc)
+add_library(afcis::afcis ALIAS afcis_library)
+target_link_libraries(afcis_library PRIVATE afcis_app)
+target_link_options(afcis_library PRIVATE -Wl,--exclude-libs,ALL)
+target_compile_definitions(afcis_library PRIVATE AFCIS_BUILDING_LIBRARY)
+target_compile_features(afcis_library INTERFACE cxx_std_17)
+target_include_directories(afcis_library INTERFACE $<INSTALL_INTERFACE:include>)
+set_target_properties(afcis_library PROPERTIES OUTPUT_NAME afcis EXPORT_NAME afcis
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+
+# cmake --install build --prefix P: P/bin/afcis, P/lib/libafcis.so,
+# P/include/afcis/ and the package P/lib/cmake/afcis (examples/downstream/).
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS afcis RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS afcis_library EXPORT afcisTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES src/api/afcis.h src/api/afcis_types.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/afcis)
+set(AFCIS_CMAKE_PACKAGE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/afcis)
+install(EXPORT afcisTargets NAMESPACE afcis:: DESTINATION ${AFCIS_CMAKE_PACKAGE_DIR})
+configure_package_config_file(cmake/afcisConfig.cmake.in ${PROJECT_BINARY_DIR}/afcisConfig.cmake
+  INSTALL_DESTINATION ${AFCIS_CMAKE_PACKAGE_DIR})
+# 0.x: a minor version may change the API.
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/afcisConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/afcisConfig.cmake ${PROJECT_BINARY_DIR}/afcisConfigVersion.cmake
+  DESTINATION ${AFCIS_CMAKE_PACKAGE_DIR})
+
 if(AFCIS_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   file(GLOB AFCIS_TEST_SOURCES CONFIGURE_DEPENDS tests/*_test.cc)
+  if(AFCIS_SANITIZE)
+    # The derivative through ceres::Jet instantiates the whole kernel on Jet:
+    # instrumented, GCC takes over 14 minutes on it, so a sanitizer build could
+    # only compile it uninstrumented, and then it would repeat the plain build's
+    # test with nothing checked. It runs in the plain build only.
+    list(FILTER AFCIS_TEST_SOURCES EXCLUDE REGEX ".*/jet_derivative_test\\.cc$")
+  endif()
   add_executable(afcis_tests ${AFCIS_TEST_SOURCES})
-  target_link_libraries(afcis_tests PRIVATE afcis_app GTest::gtest_main)
+  # What tests include themselves: sqlite3.h (a catalogue cut short), Eigen
+  # (the plant's matrices), Boost's Sobol sequence, ceres/jet.h.
+  target_link_libraries(afcis_tests PRIVATE afcis_app GTest::gtest_main
+    SQLite::SQLite3 Eigen3::Eigen Boost::headers Ceres::ceres)
   # Where the tests read studies/ from. The mutation tool points its scratch
   # copy here at the original tree, so the test objects are the same and ccache serves them.
   set(AFCIS_TEST_SOURCE_DIR "${PROJECT_SOURCE_DIR}" CACHE PATH "Source tree the tests read studies from")
@@ -191,10 +242,6 @@ if(AFCIS_BUILD_TESTS)
                      --source ${PROJECT_SOURCE_DIR} --scratch ${PROJECT_BINARY_DIR}/mutation-check
                      --only zvdn-order-ignored --expect-killed)
     set_tests_properties(Mutation.ToolKillsOneMutation PROPERTIES LABELS mutation TIMEOUT 900)
-  endif()
-  if(AFCIS_SANITIZE)
-    # As tuners/hydraulic_fit.cc above: the whole kernel on Jet.
-    set_source_files_properties(tests/jet_derivative_test.cc PROPERTIES COMPILE_OPTIONS "-fno-sanitize=all;-g0")
   endif()
 endif()
 

@@ -1,13 +1,8 @@
 # The Python package afcis (README "Python"): the C++ kernel, tuning and sweeps
 # as a pybind11 extension, built into build/python/afcis/ beside its
-# __init__.py, so that PYTHONPATH=build/python imports it; `cmake --install`
-# copies the package into the interpreter's site-packages.
+# __init__.py, so that PYTHONPATH=build/python imports it. `pip install .`
+# (pyproject.toml, setup.py) builds this target and installs the package.
 # The root CMakeLists.txt found Python3 (Debian's /usr/bin/python3) and pybind11.
-
-# The extension is a shared object: the static layer libraries it links must be
-# position independent (the afcis binary links the same objects).
-set_target_properties(afcis_base afcis_kernel afcis_analysis afcis_objectives afcis_tuners afcis_study
-  afcis_engine afcis_results afcis_parallel afcis_app PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 set(AFCIS_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/afcis)
 file(GLOB AFCIS_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cc)
@@ -27,25 +22,19 @@ add_custom_target(afcis_python_files ALL
   COMMENT "afcis Python package files")
 add_dependencies(afcis_python afcis_python_files)
 
-# The interpreter's own site-packages (Debian: /usr/local/lib/python3.X/dist-packages).
-if(NOT AFCIS_PYTHON_INSTALL_DIR)
-  execute_process(COMMAND ${Python3_EXECUTABLE} -c "import sysconfig; print(sysconfig.get_path('platlib'))"
-                  OUTPUT_VARIABLE _afcis_site OUTPUT_STRIP_TRAILING_WHITESPACE)
-  set(AFCIS_PYTHON_INSTALL_DIR ${_afcis_site} CACHE PATH "Where cmake --install puts the afcis package")
-endif()
-install(TARGETS afcis_python LIBRARY DESTINATION ${AFCIS_PYTHON_INSTALL_DIR}/afcis)
-foreach(f ${AFCIS_PYTHON_FILES})
-  install(FILES afcis/${f} DESTINATION ${AFCIS_PYTHON_INSTALL_DIR}/afcis)
-endforeach()
-
 # The pytest suite (tests/python/), against the afcis binary of this build;
 # building afcis_tests builds the package too, so ctest finds what it tests.
 if(AFCIS_BUILD_TESTS)
   add_dependencies(afcis_tests afcis_python)
+  set(AFCIS_PYTEST_ENV "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;AFCIS_BINARY=$<TARGET_FILE:afcis>;AFCIS_SOURCE_DIR=${PROJECT_SOURCE_DIR};MPLBACKEND=Agg")
   add_test(NAME Python.pytest
-           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/python)
+           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/python
+                   --ignore=${PROJECT_SOURCE_DIR}/tests/python/test_gil.py)
+  set_tests_properties(Python.pytest PROPERTIES TIMEOUT 300 ENVIRONMENT "${AFCIS_PYTEST_ENV}")
   # RUN_SERIAL: test_gil measures two threads against one on the machine's two
   # cores; with another test beside it (ctest -j2) it would measure the load.
-  set_tests_properties(Python.pytest PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE
-    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;AFCIS_BINARY=$<TARGET_FILE:afcis>;AFCIS_SOURCE_DIR=${PROJECT_SOURCE_DIR};MPLBACKEND=Agg")
+  # The rest of the suite runs beside other tests.
+  add_test(NAME Python.pytest_gil
+           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/python/test_gil.py)
+  set_tests_properties(Python.pytest_gil PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE ENVIRONMENT "${AFCIS_PYTEST_ENV}")
 endif()

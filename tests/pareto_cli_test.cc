@@ -13,8 +13,7 @@
 #include <set>
 #include <sstream>
 
-#include <nlohmann/json.hpp>
-
+#include "base/json.h"
 #include "engine/pareto_problem.h"
 #include "cli_support.h"
 #include "results/catalog.h"

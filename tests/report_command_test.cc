@@ -10,9 +10,8 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "base/fnv_hash.h"
+#include "base/json.h"
 #include "cli_support.h"
 
 namespace afcis {

@@ -7,9 +7,8 @@
 #include <string>
 #include <string_view>
 
-#include <nlohmann/json.hpp>
-
 #include "base/bounded_input.h"
+#include "base/json.h"
 #include "base/number_text.h"
 #include "objectives/metrics.h"
 #include "results/run_folder.h"

@@ -5,10 +5,9 @@
 #include <cmath>
 #include <cstdio>
 
-#include <nlohmann/json.hpp>
-
 #include "app/run_command.h"
 #include "base/bounded_input.h"
+#include "base/json.h"
 #include "base/number_text.h"
 #include "results/catalog.h"
 #include "results/run_folder.h"

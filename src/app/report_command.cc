@@ -2,10 +2,9 @@
 
 #include <cstdio>
 
-#include <nlohmann/json.hpp>
-
 #include "app/report_markdown.h"
 #include "base/bounded_input.h"
+#include "base/json.h"
 #include "results/atomic_file.h"
 #include "results/plot_manifest.h"
 #include "results/plot_spec.h"

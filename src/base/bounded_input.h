@@ -6,12 +6,12 @@
 // (flattening, dump, a report) recurses 30000 deep.
 #pragma once
 
-#include <nlohmann/json.hpp>
-
 #include <cstddef>
 #include <filesystem>
 #include <string>
 #include <string_view>
+
+#include "base/json.h"
 
 namespace afcis {
 

@@ -19,8 +19,7 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
+#include "base/json.h"
 #include "road/iso8608_road.h"
 #include "analysis/frequency_response.h"
 #include "analysis/iso_road_rms.h"

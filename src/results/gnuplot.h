@@ -8,11 +8,11 @@
 // the run's CSV files.
 #pragma once
 
-#include <nlohmann/json.hpp>
-
 #include <filesystem>
 #include <string>
 #include <vector>
+
+#include "base/json.h"
 
 namespace afcis {
 

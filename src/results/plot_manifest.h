@@ -4,11 +4,11 @@
 // script again and runs no file it finds in the folder.
 #pragma once
 
-#include <nlohmann/json.hpp>
-
 #include <filesystem>
 #include <string>
 #include <vector>
+
+#include "base/json.h"
 
 namespace afcis {
 

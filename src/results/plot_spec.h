@@ -11,11 +11,10 @@
 // out of the folder would draw a file elsewhere).
 #pragma once
 
-#include <nlohmann/json.hpp>
-
 #include <filesystem>
 #include <string>
 
+#include "base/json.h"
 #include "results/gnuplot.h"
 
 namespace afcis {

@@ -6,11 +6,10 @@
 
 #include "engine/tune_problem.h"
 
-#include <nlohmann/json.hpp>
-
 #include <string>
 #include <vector>
 
+#include "base/json.h"
 #include "objectives/composite_objective.h"
 #include "objectives/metrics.h"
 #include "results/run_warnings.h"
