@@ -105,14 +105,14 @@ TEST_F(CommandLine, ASymlinkLoopIsCalledOne) {
 }
 
 TEST_F(CommandLine, ValidatePrintsTheRunsSize) {
-  // 1 s at 1 kHz: 1001 samples of 14 columns; 2 RK4 substeps per period.
+  // 1 s at 1 kHz: 1001 samples of 15 columns; 2 RK4 substeps per period.
   const fs::path compare = Write("c.toml", "[study]\nname = \"c\"\nkind = \"compare\"\n" + kShort +
                                                "[[variants]]\nname = \"a\"\n[[variants]]\nname = \"b\"\n");
   const auto r = Afcis("validate " + compare.string());
   ASSERT_EQ(r.status, 0) << r.output;
   // Two variants and the passive car: 3 simulations of 1000 periods x 2 substeps,
-  // 3 traces of 1001 x 14 x 8 B = 336 336 B = 328 KiB held.
-  EXPECT_NE(r.output.find("# estimate: at most 3 simulations of 1001 samples, 6000 integrator steps, about 328 KiB"),
+  // 3 traces of 1001 x 15 x 8 B = 360 360 B = 352 KiB held.
+  EXPECT_NE(r.output.find("# estimate: at most 3 simulations of 1001 samples, 6000 integrator steps, about 352 KiB"),
             std::string::npos)
       << r.output;
 }

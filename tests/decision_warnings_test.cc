@@ -6,7 +6,7 @@
 // marked), and the knee chosen among the points that beat the passive car.
 #include <gtest/gtest.h>
 
-#include <nlohmann/json.hpp>
+#include "base/json.h"
 #include <string>
 #include <vector>
 

@@ -176,7 +176,7 @@ TEST(ParetoCli, FrontPointsAndTheKneeReproduceWithSimulate) {
       }
       ++compared;
     }
-    EXPECT_EQ(compared, 14);
+    EXPECT_EQ(compared, 15);  // every metric of the table, final_mass_estimate included
   }
 }
 

@@ -7,7 +7,7 @@
 
 #include <cmath>
 #include <fstream>
-#include <nlohmann/json.hpp>
+#include "base/json.h"
 #include <stdexcept>
 #include <string>
 

@@ -1,4 +1,5 @@
-# Welch PSD around the first mode: redraw with `gnuplot psd.gp`
+#afcis-plot {"band_high":3.0,"band_low":0.5,"csv":"psd.csv","labels":["passive","AFC","AFCIS-2","AFCIS-3","AFCIS-4"],"max_hz":9.0,"mode_hz":1.220703125,"name":"psd","title":"paper_2008_compare: Welch PSD of susp_defl_m","type":"psd","ylabel":"PSD of susp_defl_m (m^2/Hz)"}
+# Welch PSD around the first mode: redraw with `gnuplot 'psd.gp'`
 set terminal pngcairo size 1100,700 font ',10' noenhanced
 set output 'psd.png'
 set datafile separator ','

@@ -1,4 +1,5 @@
-# Four paper signals (Zain et al. 2008, Fig. 6): redraw with `gnuplot signals.gp`
+#afcis-plot {"name":"signals","series":[{"csv":"variants/0-passive/traces.csv","label":"passive"},{"csv":"variants/1-AFC/traces.csv","label":"AFC"},{"csv":"variants/2-AFCIS-2/traces.csv","label":"AFCIS-2"},{"csv":"variants/3-AFCIS-3/traces.csv","label":"AFCIS-3"},{"csv":"variants/4-AFCIS-4/traces.csv","label":"AFCIS-4"}],"title":"paper_2008_compare","type":"signals"}
+# Four paper signals (Zain et al. 2008, Fig. 6): redraw with `gnuplot 'signals.gp'`
 set terminal pngcairo size 1400,900 font ',10' noenhanced
 set output 'signals.png'
 set datafile separator ','
