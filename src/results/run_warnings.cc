@@ -90,8 +90,9 @@ std::vector<RunWarning> MetricWarnings(const std::string& where, const Metrics& 
 std::vector<RunWarning> DivergedWarnings(long diverged, long total, const std::string& what) {
   if (diverged <= 0) return {};
   return {{"diverged", std::to_string(diverged) + " of " + std::to_string(total) + " " + what +
-                           " diverged (counted infeasible; their metrics are those up to the "
-                           "divergence)"}};
+                           " diverged or had no valid design at their point (counted infeasible; "
+                           "a diverged run's metrics are those up to the divergence; a point whose "
+                           "derived shaper damping is 1 or more is not simulated)"}};
 }
 
 nlohmann::json WarningsJson(const std::vector<RunWarning>& warnings) {
