@@ -30,7 +30,6 @@ struct DerivedKeys {
 
   // The same with `path` given explicitly (a point's own value).
   DerivedKeys Without(std::string_view path) const;
-  bool operator==(const DerivedKeys&) const = default;
 };
 
 // A derived value that is not valid at this point ("shaper.damping, derived as

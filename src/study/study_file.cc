@@ -6,7 +6,6 @@
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
-#include <numbers>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
