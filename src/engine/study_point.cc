@@ -1,7 +1,5 @@
 #include "engine/study_point.h"
 
-#include <sstream>
-
 #include "study/resolved_study.h"
 
 namespace afcis {

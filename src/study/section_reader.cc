@@ -47,8 +47,8 @@ void SectionReader::Fail(const toml::node& node, std::string_view key,
 const toml::node* SectionReader::Node(std::string_view key) {
   read_.insert(std::string(key));
   const toml::node* node = table_ ? table_->get(key) : nullptr;
-  // A list of values (not tables, which their own readers record) as written.
-  // (numbers in shortest round-trip form).
+  // A list of values (not tables, which their own readers record), numbers in
+  // shortest round-trip form.
   if (const toml::array* a = node ? node->as_array() : nullptr; a && !a->is_array_of_tables()) {
     std::string text;
     for (const toml::node& e : *a) {
@@ -79,19 +79,11 @@ std::optional<double> SectionReader::RawNumber(std::string_view key) {
 double SectionReader::Number(std::string_view key, double fallback, double lower, double upper,
                              std::string_view unit, bool lower_open) {
   const std::optional<double> v = RawNumber(key);
-  Record(key, TomlReal(v.value_or(fallback)), Range(lower, upper, unit, lower_open));
+  const std::string range = Range(lower, upper, unit, lower_open);
+  Record(key, TomlReal(v.value_or(fallback)), range);
   if (!v) return fallback;
   const bool ok = std::isfinite(*v) && (lower_open ? *v > lower : *v >= lower) && *v <= upper;
-  if (!ok) {
-    std::string rule = "must be in ";
-    rule += lower_open ? "(" : "[";
-    rule += FormatNumber(lower);
-    rule += ", ";
-    rule += FormatNumber(upper);
-    rule += "]";
-    if (!unit.empty()) rule.append(" ").append(unit);
-    Fail(*table_->get(key), key, rule);
-  }
+  if (!ok) Fail(*table_->get(key), key, "must be in " + range);
   return *v;
 }
 
