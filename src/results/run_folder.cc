@@ -26,16 +26,27 @@ std::string HostName() {
 
 // Field 22 of /proc/PID/stat: the process's start time in clock ticks after boot
 // (with the boot id, what makes a pid unique over time).
-std::string StartTicks(long pid) {
+// Fields 3.. of /proc/PID/stat (state, ..., start time at 22), "" if none.
+std::string StatFields(long pid) {
   std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
   std::string stat((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const std::size_t close = stat.rfind(')');  // the command name may hold spaces
-  if (close == std::string::npos) return "";
-  std::istringstream fields(stat.substr(close + 2));
+  return close == std::string::npos || close + 2 > stat.size() ? "" : stat.substr(close + 2);
+}
+
+std::string StartTicks(long pid) {
+  std::istringstream fields(StatFields(pid));
   std::string f;
   for (int i = 3; i <= 22 && fields >> f; ++i) {
   }
   return f;
+}
+
+// A zombie (Z) or dead (X) process has exited: a run killed whose parent has not
+// reaped it yet (its pid still answers kill(pid, 0)) holds no lock.
+bool HasExited(long pid) {
+  const std::string fields = StatFields(pid);
+  return !fields.empty() && (fields[0] == 'Z' || fields[0] == 'X');
 }
 
 std::string BootId() {
@@ -111,7 +122,7 @@ LockState ReadRunLock(const fs::path& dir, std::string* holder) {
   if (pid <= 0) return LockState::kDead;
   if (holder) *holder = "pid " + std::to_string(pid) + " on " + host;
   if (host != HostName()) return LockState::kOtherHost;
-  const bool exists = ::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM;
+  const bool exists = (::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM) && !HasExited(pid);
   return exists && boot == BootId() && StartTicks(pid) == ticks ? LockState::kAlive : LockState::kDead;
 }
 
